@@ -13,7 +13,7 @@ from __future__ import annotations
 import json
 import os
 import time
-from dataclasses import asdict, dataclass
+from dataclasses import asdict, dataclass, field
 from pathlib import Path
 
 import numpy as np
@@ -41,10 +41,25 @@ class TrainConfig:
     time_budget_s: float = 0.0
     threads: int = 0  # torch threads per rank (0: torch's default)
     checkpoint_every_s: float = 600.0  # also checkpoint within an epoch, this often
+    site_weights: dict[str, float] = field(default_factory=dict)  # site → repeats per epoch
 
     def __post_init__(self) -> None:
         if self.batch_size < 1 or self.lr <= 0 or self.epochs < 1:
             raise ValueError("TrainConfig: batch_size, lr and epochs must be positive")
+        bad = [k for k, v in self.site_weights.items()
+               if not isinstance(v, (int, float)) or v < 0]
+        if bad:
+            raise ValueError(f"TrainConfig: site_weights must be ≥ 0 numbers ({', '.join(bad)})")
+
+
+def epoch_order(site: np.ndarray, weights: dict[str, float], seed: int) -> np.ndarray:
+    """The windows of one epoch, shuffled: window i (site (n,) str) appears ⌊w⌋ times and
+    once more with probability w − ⌊w⌋, w = weights.get(site, 1) — the expected number of
+    repeats is w (0 leaves a site out). Returns window indices (m,)."""
+    rng = np.random.default_rng(seed)
+    w = np.array([float(weights.get(s, 1.0)) for s in site]) if weights else np.ones(len(site))
+    count = np.floor(w).astype(np.int64) + (rng.random(len(w)) < w - np.floor(w))
+    return rng.permutation(np.repeat(np.arange(len(site)), count))
 
 
 def _rank() -> tuple[int, int]:
@@ -164,9 +179,12 @@ def train(data: list[Path], out: Path, model_cfg: ModelConfig = ModelConfig(),
     net = torch.nn.parallel.DistributedDataParallel(model) if world > 1 else model
     opt = torch.optim.AdamW(model.parameters(), lr=cfg.lr, weight_decay=cfg.weight_decay)
     w = model_cfg.max_steps
-    first, length, _ = train_set.windows(w)
+    first, length, seq = train_set.windows(w)
+    site = train_set.seq_site[seq]
     per_rank = max(1, cfg.batch_size // world)
-    steps_per_epoch = max(1, len(first) // (per_rank * world))
+    # the epoch's size is its expected size, the same for every epoch and rank
+    expected = int(sum(float(cfg.site_weights.get(s, 1.0)) for s in site))
+    steps_per_epoch = max(1, expected // (per_rank * world))
 
     def run_step(sel: np.ndarray) -> torch.Tensor:
         batch, targets = train_set.batch(first[sel], length[sel], w)
@@ -192,7 +210,8 @@ def train(data: list[Path], out: Path, model_cfg: ModelConfig = ModelConfig(),
     val: dict[str, float] = {}
     start_time = last_save = time.perf_counter()
     while step < total:
-        perm = np.random.default_rng(cfg.seed + epoch).permutation(len(first))
+        perm = epoch_order(site, cfg.site_weights, cfg.seed + epoch)
+        perm = np.resize(perm, max(len(perm), steps_per_epoch * per_rank * world))
         for i in range(step - epoch * steps_per_epoch, steps_per_epoch):
             lo = (i * world + rank) * per_rank
             loss = run_step(perm[lo:lo + per_rank])
@@ -219,7 +238,8 @@ def train(data: list[Path], out: Path, model_cfg: ModelConfig = ModelConfig(),
             bar.write(f"epoch {epoch}: step {step}/{total}, val CE {val['val_ce']:.3f}")
     bar.close()
     summary = {"steps": step, "epochs": epoch, "val": val, "parameters": model.num_parameters(),
-               "train_windows": len(first), "train_samples": train_set.num_samples,
+               "train_windows": len(first), "windows_per_epoch": expected,
+               "train_samples": train_set.num_samples,
                "val_samples": val_set.num_samples, "world_size": world,
                "seconds": time.perf_counter() - start_time,
                "model_config": model_cfg.to_dict(), "train_config": asdict(cfg)}

@@ -134,3 +134,45 @@ def test_every_registered_scenario_runs_for_a_minute(sim):
         sim.close()
     with pytest.raises(Exception, match="no such scenario"):
         scenarios.load("nowhere")
+
+
+def test_a_vehicle_driven_off_the_road_is_released_and_counted(sim):
+    _start(sim)
+    ctl = attach(sim, _model(), fraction=1.0)
+    while not ctl.driven:
+        sim.simulationStep()
+    vid, car = next(iter(ctl.driven.items()))
+    car.state = car.state.copy()
+    car.state[:2] += 30.0 * np.array([-np.sin(car.state[2]), np.cos(car.state[2])])
+    car.action = np.zeros(2)
+    for _ in range(3):
+        sim.simulationStep()
+    assert vid not in ctl.driven
+    assert ctl.counters.releases["offroad"] + ctl.counters.releases["lost_lane"] == 1
+    assert vid in ctl.counters.ids and sim.vehicle.getSpeedMode(vid) != 0
+
+
+def test_own_overlap_check_sees_boxes_side_by_side():
+    from kigras_sumo.sumo.stats import overlapping_pairs
+    from kigras_sumo.tokens import WorldState
+
+    n = 4  # 0 and 1 overlap side by side (1 m apart, 1.8 m wide); 2 touches nothing
+    w = WorldState(np.array([[0.0, 0.0], [0.0, 1.0], [30.0, 0.0], [5.2, 0.0]]), np.zeros(n),
+                   np.zeros(n), np.full(n, 4.5), np.full(n, 1.8), np.zeros(n, np.int8),
+                   np.ones(n, bool))
+    assert overlapping_pairs(w, np.array([0])) == [(0, 1)]
+    assert overlapping_pairs(w, np.array([2])) == []
+    assert overlapping_pairs(w, np.array([3])) == []  # 0.7 m gap bumper to bumper
+
+
+def test_trip_summary_splits_driven_and_sumo_vehicles(tmp_path):
+    from kigras_sumo.sumo.stats import trip_summary
+
+    f = tmp_path / "tripinfo.xml"
+    f.write_text('<tripinfos><tripinfo id="a" duration="10" routeLength="100" timeLoss="2"/>'
+                 '<tripinfo id="b" duration="20" routeLength="100" timeLoss="4"/>'
+                 '<tripinfo id="c" duration="40" routeLength="100" timeLoss="8"/></tripinfos>')
+    s = trip_summary(f, {"a"})
+    assert s["driven"] == {"trips": 1, "mean_duration_s": 10.0, "mean_speed_mps": 10.0,
+                           "mean_time_loss_s": 2.0}
+    assert s["sumo"]["trips"] == 2 and s["sumo"]["mean_speed_mps"] == pytest.approx(3.75)

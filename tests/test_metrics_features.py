@@ -106,3 +106,21 @@ def test_red_light_crossing():
     valid = np.ones((2, 5), bool)
     assert red_light_violations(xy, valid, rm, red).tolist() == [True, False]
     assert red_light_violations(xy, valid, rm, green).tolist() == [False, False]
+
+
+def test_signed_edge_distance_equals_brute_force_near_and_far():
+    from kigras_sumo.metrics.map_features import signed_edge_distance
+
+    rng = np.random.default_rng(0)
+    pts = np.cumsum(rng.normal(size=(300, 2)) * 5, 0)
+    seg = np.stack([pts[:-1], pts[1:]], 1)
+    near = pts[rng.integers(0, 300, 3000)] + rng.normal(size=(3000, 2)) * 3
+    far = rng.uniform(pts.min(0) - 50, pts.max(0) + 50, size=(1000, 2))
+    p = np.concatenate([near, far, [[np.nan, np.nan]]])
+    d = signed_edge_distance(p, seg)
+    a, ab = seg[:, 0], seg[:, 1] - seg[:, 0]
+    q = p[:-1, None]
+    t = np.clip(((q - a) * ab).sum(-1) / (ab * ab).sum(-1), 0, 1)
+    ref = np.linalg.norm(a + t[..., None] * ab - q, axis=-1).min(1)
+    np.testing.assert_allclose(np.abs(d[:-1]), ref, atol=1e-9)
+    assert np.isinf(d[-1])

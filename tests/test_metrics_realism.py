@@ -60,3 +60,26 @@ def test_nearest_object_distance_and_collision_sign():
     d = nearest_object_distance(xy, np.zeros((3, 1)), np.full(3, 4.0), np.full(3, 2.0),
                                 np.ones((3, 1), bool))
     assert d.value[0, 0] == pytest.approx(-1.0) and d.value[1, 0] < 0
+
+
+def test_nearest_object_distance_with_candidates_equals_every_pair():
+    from kigras_sumo.metrics.features import rounded_box_distance
+
+    rng = np.random.default_rng(1)
+    r, a, t = 3, 25, 7
+    xy = rng.uniform(0, 40, (r, a, t, 2))
+    yaw = rng.uniform(-3, 3, (r, a, t))
+    length, width = rng.uniform(3, 6, a), rng.uniform(1.5, 2.2, a)
+    valid = rng.random((r, a, t)) > 0.2
+    rows = np.array([0, 3, 5, 24])
+    got = nearest_object_distance(xy, yaw, length, width, valid, rows, candidates=2)
+    ref = np.full((r, len(rows), t), np.inf)
+    for k, i in enumerate(rows):
+        for j in set(range(a)) - {i}:
+            d = rounded_box_distance(xy[:, i], yaw[:, i], length[i], width[i], xy[:, j],
+                                     yaw[:, j], length[j], width[j])
+            ok = valid[:, i] & valid[:, j]
+            ref[:, k] = np.where(ok, np.minimum(ref[:, k], d), ref[:, k])
+    ref = np.where(valid[:, rows] & np.isfinite(ref), ref, np.nan)
+    np.testing.assert_allclose(got.value, ref, atol=1e-12)
+    assert (got.valid == ~np.isnan(ref)).all()

@@ -112,8 +112,10 @@ TTC_MAX_HEADING = np.deg2rad(75.0)
 
 
 def time_to_collision(xy: np.ndarray, yaw: np.ndarray, speed: np.ndarray, length: np.ndarray,
-                      width: np.ndarray, valid: np.ndarray) -> MetricResult:
-    """Time to collision (..., A, T) with the nearest box ahead, capped at 5 s.
+                      width: np.ndarray, valid: np.ndarray, rows: np.ndarray | None = None
+                      ) -> MetricResult:
+    """Time to collision (..., D, T) of agents ``rows`` (default: all) with the nearest box
+    ahead, capped at 5 s.
 
     Ahead: in the agent's frame x > 0, heading within 75° of the agent's, and lateral
     overlap |y| < (W_i + W_j) / 2. Gap = x − (L_i + L_j) / 2 (0 if already touching);
@@ -121,22 +123,26 @@ def time_to_collision(xy: np.ndarray, yaw: np.ndarray, speed: np.ndarray, length
     xy (..., A, T, 2), yaw / speed / valid (..., A, T), length / width (A,).
     """
     a = xy.shape[-3]
-    best_x = np.full(valid.shape, np.inf)
-    ttc = np.full(valid.shape, TTC_CAP_S)
-    c, s = np.cos(yaw), np.sin(yaw)
+    rows = np.arange(a) if rows is None else np.asarray(rows, dtype=np.int64)
+    mxy, myaw, mv, ms = (x[..., rows, :, :] if x.ndim == xy.ndim else x[..., rows, :]
+                         for x in (xy, yaw, valid, speed))
+    ml, mw = length[rows][:, None], width[rows][:, None]
+    best_x = np.full(mv.shape, np.inf)
+    ttc = np.full(mv.shape, TTC_CAP_S)
+    c, s = np.cos(myaw), np.sin(myaw)
     for j in range(a):
-        dx = xy[..., j:j + 1, :, 0] - xy[..., 0]
-        dy = xy[..., j:j + 1, :, 1] - xy[..., 1]
+        dx = xy[..., j:j + 1, :, 0] - mxy[..., 0]
+        dy = xy[..., j:j + 1, :, 1] - mxy[..., 1]
         x, y = c * dx + s * dy, c * dy - s * dx
-        dpsi = wrap_angle(yaw[..., j:j + 1, :] - yaw)
-        ahead = (valid & valid[..., j:j + 1, :] & (x > 0) & (np.abs(dpsi) <= TTC_MAX_HEADING)
-                 & (np.abs(y) < 0.5 * (width[:, None] + width[j])))
-        ahead[..., j, :] = False
+        dpsi = wrap_angle(yaw[..., j:j + 1, :] - myaw)
+        ahead = (mv & valid[..., j:j + 1, :] & (x > 0) & (np.abs(dpsi) <= TTC_MAX_HEADING)
+                 & (np.abs(y) < 0.5 * (mw + width[j])))
+        ahead[..., rows == j, :] = False
         nearer = ahead & (x < best_x)
-        gap = np.maximum(x - 0.5 * (length[:, None] + length[j]), 0.0)
-        closing = speed - speed[..., j:j + 1, :] * np.cos(dpsi)
+        gap = np.maximum(x - 0.5 * (ml + length[j]), 0.0)
+        closing = ms - speed[..., j:j + 1, :] * np.cos(dpsi)
         with np.errstate(divide="ignore", invalid="ignore"):
             t = np.where(closing > 0, gap / closing, TTC_CAP_S)
         ttc = np.where(nearer, np.minimum(t, TTC_CAP_S), ttc)
         best_x = np.where(nearer, x, best_x)
-    return MetricResult(np.where(valid, ttc, np.nan), valid.copy())
+    return MetricResult(np.where(mv, ttc, np.nan), mv.copy())

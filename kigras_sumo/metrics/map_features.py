@@ -22,23 +22,60 @@ def edge_segments(roadmap: RoadMap) -> np.ndarray:
     return np.concatenate(segs) if segs else np.zeros((0, 2, 2))
 
 
-def signed_edge_distance(points: np.ndarray, segments: np.ndarray, chunk: int = 4096
-                         ) -> np.ndarray:
-    """Signed distance (N,) of points (N, 2) to the nearest segment (S, 2, 2): > 0 off-road."""
-    out = np.full(len(points), np.inf)
-    if len(segments) == 0:
-        return out
+PIECE_M = 1.0  # segments are cut into pieces this long for the nearest-piece search
+CANDIDATES = (8, 64)  # candidate pieces per point, then more for the unsure
+
+
+def _pieces(segments: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Segments (S, 2, 2) cut into pieces ≤ PIECE_M long, in order: starts, ends (P, 2)."""
     a, ab = segments[:, 0], segments[:, 1] - segments[:, 0]
-    ab2 = np.maximum((ab * ab).sum(-1), 1e-12)
-    for lo in range(0, len(points), chunk):
-        p = points[lo:lo + chunk, None, :]  # (n, 1, 2)
-        t = np.clip(((p - a) * ab).sum(-1) / ab2, 0.0, 1.0)  # (n, S)
-        d = np.linalg.norm(a + t[..., None] * ab - p, axis=-1)
-        k = d.argmin(1)
-        rows = np.arange(len(k))
-        ap = p[:, 0] - a[k]
-        left = ab[k, 0] * ap[:, 1] - ab[k, 1] * ap[:, 0] > 0  # cross product > 0: on-road side
-        out[lo:lo + chunk] = np.where(left, -d[rows, k], d[rows, k])
+    n = np.maximum(np.ceil(np.linalg.norm(ab, axis=-1) / PIECE_M), 1).astype(np.int64)
+    seg = np.repeat(np.arange(len(n)), n)
+    k = np.arange(n.sum()) - np.repeat(np.cumsum(n) - n, n)
+    t0, t1 = (k / n[seg])[:, None], ((k + 1) / n[seg])[:, None]
+    return a[seg] + t0 * ab[seg], a[seg] + t1 * ab[seg]
+
+
+def _signed(p: np.ndarray, a: np.ndarray, b: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Distance (N, k) from points p (N, 1, 2) to pieces a–b (N, k, 2), and whether the
+    point lies to their left (N, k)."""
+    ab = b - a
+    t = np.clip(((p - a) * ab).sum(-1) / np.maximum((ab * ab).sum(-1), 1e-12), 0.0, 1.0)
+    d = np.linalg.norm(a + t[..., None] * ab - p, axis=-1)
+    ap = p - a
+    return d, ab[..., 0] * ap[..., 1] - ab[..., 1] * ap[..., 0] > 0
+
+
+def signed_edge_distance(points: np.ndarray, segments: np.ndarray) -> np.ndarray:
+    """Signed distance (N,) of points (N, 2) to the nearest segment (S, 2, 2): > 0 off-road.
+
+    Exact, through a k-d tree of piece midpoints: the k nearest pieces are measured; a
+    point whose k-th midpoint is not half a piece beyond its best distance (a piece outside
+    the k might be nearer) is measured again with more candidates, at last with all."""
+    out = np.full(len(points), np.inf)
+    if len(segments) == 0 or len(points) == 0:
+        return out
+    from scipy.spatial import cKDTree
+
+    a, b = _pieces(segments)
+    half = 0.5 * np.linalg.norm(b - a, axis=-1).max()
+    tree = cKDTree(0.5 * (a + b))
+    todo = np.nonzero(np.isfinite(points).all(1))[0]  # NaN points (not logged) stay inf
+    for k in (*CANDIDATES, len(a)):
+        k = min(k, len(a))
+        dm, j = tree.query(points[todo], k=k)
+        dm, j = dm.reshape(len(todo), k), j.reshape(len(todo), k)
+        for lo in range(0, len(todo), max(1, 2 ** 20 // k)):  # bounded memory
+            sl = slice(lo, lo + max(1, 2 ** 20 // k))
+            d, left = _signed(points[todo[sl], None], a[j[sl]], b[j[sl]])
+            m = d.argmin(1)
+            r = np.arange(len(m))
+            out[todo[sl]] = np.where(left[r, m], -d[r, m], d[r, m])
+        if k == len(a) or len(todo) == 0:
+            break
+        todo = todo[dm[:, -1] - half < np.abs(out[todo])]
+        if len(todo) == 0:
+            break
     return out
 
 

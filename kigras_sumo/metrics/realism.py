@@ -6,9 +6,9 @@ its likelihood; a feature's score is exp(mean log-likelihood) over the valid (ag
 pairs. Event features (collision, offroad) are Bernoulli per agent: the fraction of
 rollouts with the event (pseudocount 0.001) scores whether the log had it.
 
-This module holds the likelihood machinery and the features implemented so far: the four
-kinematic ones, distance to the nearest object and collision. Time to collision, the map
-features and traffic-light violations — and with them the meta-metric — are still to come.
+This module holds the likelihood machinery, the four kinematic features and the distance
+to the nearest object (collision); time to collision is in :mod:`.features`, the map
+features in :mod:`.map_features`, the meta-metric in :mod:`.sim_agents`.
 """
 
 from __future__ import annotations
@@ -80,20 +80,52 @@ def score(ll: MetricResult) -> float:
 
 
 def nearest_object_distance(xy: np.ndarray, yaw: np.ndarray, length: np.ndarray,
-                            width: np.ndarray, valid: np.ndarray) -> MetricResult:
-    """Signed rounded-box distance (..., A, T) from every agent to its nearest other valid
-    agent; xy (..., A, T, 2), yaw / valid (..., A, T), length / width (A,)."""
-    a = xy.shape[-3]
-    out = np.full(valid.shape, np.inf)
-    for j in range(a):  # one partner at a time keeps the memory at (…, A, T)
-        d = rounded_box_distance(xy, yaw, length[:, None], width[:, None],
-                                 xy[..., j:j + 1, :, :], yaw[..., j:j + 1, :],
-                                 length[j], width[j])
-        ok = valid & valid[..., j:j + 1, :]
-        ok[..., j, :] = False
-        out = np.where(ok, np.minimum(out, d), out)
-    found = valid & np.isfinite(out)
-    return MetricResult(np.where(found, out, np.nan), found)
+                            width: np.ndarray, valid: np.ndarray, rows: np.ndarray | None = None,
+                            candidates: int = 4) -> MetricResult:
+    """Signed rounded-box distance (..., D, T) from agents ``rows`` (D,) (default: all) to
+    their nearest other valid agent; xy (..., A, T, 2), yaw / valid (..., A, T), length /
+    width (A,).
+
+    Exact, and cheap: the ``candidates`` nearest others by centre distance are measured; an
+    agent-step where a farther one could still be nearer (its centre distance minus both
+    half-diagonals below the best found) is measured against every other agent."""
+    lead, (a, t) = xy.shape[:-3], xy.shape[-3:-1]
+    rows = np.arange(a) if rows is None else np.asarray(rows, dtype=np.int64)
+    xy, yaw, valid = xy.reshape(-1, a, t, 2), yaw.reshape(-1, a, t), valid.reshape(-1, a, t)
+    centre = np.linalg.norm(xy[:, None, rows] - xy[:, :, None], axis=-1)  # (B, A, D, T)
+    ok = valid[:, :, None] & valid[:, None, rows]
+    ok[:, rows, np.arange(len(rows))] = False  # not oneself
+    centre = np.moveaxis(np.where(ok, centre, np.inf), 1, -1)  # (B, D, T, A)
+    best = np.full(centre.shape[:-1], np.inf)
+    if a > 1:
+        k = min(candidates, a - 1)
+        cand = np.argpartition(centre, k - 1, axis=-1)[..., :k]  # (B, D, T, k)
+        near = np.take_along_axis(centre, cand, -1)
+        best = _box_min(xy, yaw, length, width, rows, cand, near)
+        half = 0.5 * np.hypot(length, width)
+        redo = np.nonzero(near.max(-1) - half[rows][:, None] - half.max() < best)
+        if k < a - 1 and len(redo[0]):
+            every = np.broadcast_to(np.arange(a), centre.shape)
+            best[redo] = _box_min(xy, yaw, length, width, rows, every, centre, redo)
+    found = valid[:, rows] & np.isfinite(best)
+    shape = (*lead, len(rows), t)
+    return MetricResult(np.where(found, best, np.nan).reshape(shape), found.reshape(shape))
+
+
+def _box_min(xy, yaw, length, width, rows, other, centre, at=None) -> np.ndarray:
+    """Min over the agents ``other`` (B, D, T, k) (those at a finite ``centre``) of the
+    rounded-box distance from agent rows[d] at step t: (B, D, T), or (n,) at entries ``at``
+    (a tuple of index arrays into (B, D, T))."""
+    b, d, t = np.indices(other.shape[:-1])
+    if at is not None:
+        b, d, t, other, centre = b[at], d[at], t[at], other[at], centre[at]
+    me = rows[d]
+    dist = rounded_box_distance(xy[b, me, t][..., None, :], yaw[b, me, t][..., None],
+                                length[me][..., None], width[me][..., None],
+                                xy[b[..., None], other, t[..., None]],
+                                yaw[b[..., None], other, t[..., None]],
+                                length[other], width[other])
+    return np.where(np.isfinite(centre), dist, np.inf).min(-1)
 
 
 def kinematic_features(xy: np.ndarray, yaw: np.ndarray, valid: np.ndarray, dt: float

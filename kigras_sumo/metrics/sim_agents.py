@@ -67,17 +67,16 @@ def _features(scene: Scene, xy, yaw, speed, valid, driven, segments, dt) -> dict
     """Per-step features (…, D, F) and per-agent events (…, D) of the driven agents."""
     tr = scene.agents
     out = kinematic_features(xy[..., driven, :, :], yaw[..., driven, :], valid[..., driven, :], dt)
-    near = nearest_object_distance(xy, yaw, tr.length, tr.width, valid)
-    ttc = time_to_collision(xy, yaw, speed, tr.length, tr.width, valid)
-    edge = distance_to_road_edge(xy, yaw, tr.length, tr.width, valid, segments)
+    near = nearest_object_distance(xy, yaw, tr.length, tr.width, valid, driven)
+    ttc = time_to_collision(xy, yaw, speed, tr.length, tr.width, valid, driven)
+    edge = distance_to_road_edge(xy[..., driven, :, :], yaw[..., driven, :], tr.length[driven],
+                                 tr.width[driven], valid[..., driven, :], segments)
     vehicle = (tr.agent_type == AgentType.VEHICLE)[driven]
-    pick = lambda m: MetricResult(m.value[..., driven, :], m.valid[..., driven, :])  # noqa: E731
-    out["distance_to_nearest_object"] = pick(near)
-    t = pick(ttc)
-    out["time_to_collision"] = MetricResult(t.value, t.valid & vehicle[:, None])
-    out["distance_to_road_edge"] = pick(edge)
-    events = {"collision": (np.nan_to_num(near.value[..., driven, :], nan=1.0) < 0).any(-1),
-              "offroad": (np.nan_to_num(edge.value[..., driven, :], nan=-1.0) > 0).any(-1),
+    out["distance_to_nearest_object"] = near
+    out["time_to_collision"] = MetricResult(ttc.value, ttc.valid & vehicle[:, None])
+    out["distance_to_road_edge"] = edge
+    events = {"collision": (np.nan_to_num(near.value, nan=1.0) < 0).any(-1),
+              "offroad": (np.nan_to_num(edge.value, nan=-1.0) > 0).any(-1),
               "traffic_light_violation": red_light_violations(
                   xy[..., driven, :, :], valid[..., driven, :], scene.roadmap,
                   scene.signals[:, -xy.shape[-2]:]) & vehicle}

@@ -46,10 +46,13 @@ class TakeoverConfig:
     seed: int = 0
     capacity: int = 2048
     speed_factor: float = 10.0
+    offroad_m: float = 2.0  # release once the box is this far outside its lane
 
     def __post_init__(self) -> None:
         if not 0.0 <= self.fraction <= 1.0 or self.history_s < DT_MODEL or self.capacity < 1:
             raise ValueError("TakeoverConfig: 0 ≤ fraction ≤ 1, history ≥ 0.5 s, capacity ≥ 1")
+        if self.offroad_m <= 0:
+            raise ValueError("TakeoverConfig: offroad_m must be positive")
 
 
 @dataclass
@@ -68,12 +71,13 @@ class _Driven:
 
 @dataclass
 class Counters:
-    """Running totals, readable at any time."""
+    """Running totals, readable at any time; ``ids``: every vehicle ever driven."""
 
     driven: int = 0
     decisions: int = 0
     releases: Counter = field(default_factory=Counter)
     errors: int = 0
+    ids: set = field(default_factory=set)
 
 
 class KigrasController:
@@ -100,6 +104,7 @@ class KigrasController:
         self._gen = torch.Generator().manual_seed(takeover.seed)
         self._pattern = re.compile(takeover.ids) if takeover.ids else None
         self.listener_id: int | None = None
+        self.live = None  # the world as last read (after SUMO's step, before our moves)
 
     # -- the step listener ------------------------------------------------------------
     def step(self, t: float = 0.0) -> bool:
@@ -113,7 +118,7 @@ class KigrasController:
     def _step(self) -> None:
         sim = self.sim
         now, dt = sim.simulation.getTime(), sim.simulation.getDeltaT()
-        live = read_agents(sim)
+        live = self.live = read_agents(sim)
         index = {v: i for i, v in enumerate(live.ids)}
         for vid in [v for v in self.driven if v not in index]:
             self._forget(vid, "vanished")
@@ -163,6 +168,7 @@ class KigrasController:
         sim.vehicle.setLaneChangeMode(vid, 0)
         sim.vehicle.setSpeedFactor(vid, self.takeover.speed_factor)
         self.counters.driven += 1
+        self.counters.ids.add(vid)
 
     # -- deciding and moving -----------------------------------------------------------
     def _advance(self, live, index: dict[str, int], now: float, dt: float) -> None:
@@ -227,10 +233,19 @@ class KigrasController:
             edge = self.sim.vehicle.getRoadID(vid)
             if edge in car.route[car.route_index:]:
                 car.route_index = car.route.index(edge, car.route_index)
-            if not live.lane[index[vid]]:
+            lane = live.lane[index[vid]]
+            if not lane:
                 self.release(vid, "lost_lane")
+            elif self._outside(vid, lane, live.world.width[index[vid]]) > self.takeover.offroad_m:
+                self.release(vid, "offroad")
             elif edge == car.route[-1]:
                 self.release(vid, "route_end")
+
+    def _outside(self, vid: str, lane: str, width: float) -> float:
+        """How far (m) the vehicle's box reaches beyond the edge of the lane SUMO mapped it
+        to (the nearest one: beyond it by more than a lane's width means off the road)."""
+        lateral = abs(self.sim.vehicle.getLateralLanePosition(vid))
+        return lateral + 0.5 * width - 0.5 * self.sim.lane.getWidth(lane)
 
     def release(self, vid: str, cause: str) -> None:
         """Hand ``vid`` back to SUMO (its route, speed and lane-change modes restored)."""
@@ -238,15 +253,40 @@ class KigrasController:
         if car is None:
             return
         try:
-            edge = self.sim.vehicle.getRoadID(vid)
-            if edge in car.route:
-                self.sim.vehicle.setRoute(vid, list(car.route[car.route.index(edge):]))
+            (self._put_back if cause in ("offroad", "lost_lane") else self._restore_route)(
+                vid, car)
+        except Exception:  # noqa: BLE001 - e.g. destination unreachable: keep SUMO's route
+            pass
+        try:
             self.sim.vehicle.setSpeedMode(vid, car.speed_mode)
             self.sim.vehicle.setLaneChangeMode(vid, car.lane_change_mode)
             self.sim.vehicle.setSpeedFactor(vid, car.speed_factor)
         except Exception:  # noqa: BLE001 - the vehicle may be gone already
             pass
         self._forget(vid, cause)
+
+    def _restore_route(self, vid: str, car: _Driven) -> None:
+        """The demand's route from where the vehicle is; on an edge off that route (moveToXY
+        may map a vehicle anywhere), a new route to the same destination."""
+        edge = self.sim.vehicle.getRoadID(vid)
+        if edge in car.route:
+            self.sim.vehicle.setRoute(vid, list(car.route[car.route.index(edge):]))
+        elif edge and not edge.startswith(":"):
+            self.sim.vehicle.changeTarget(vid, car.route[-1])
+
+    def _put_back(self, vid: str, car: _Driven) -> None:
+        """Move a vehicle that left the road onto the nearest place of its route, at its
+        speed (a vehicle off every lane would vanish from SUMO on the next step). Where the
+        destination cannot be reached from there, the vehicle goes on along SUMO's route."""
+        try:
+            self._restore_route(vid, car)
+        except Exception:  # noqa: BLE001 - as in release
+            pass
+        length = self.sim.vehicle.getLength(vid)
+        front = centre_to_front(car.state[:2], car.state[2], length)
+        self.sim.vehicle.moveToXY(vid, "", -1, float(front[0]), float(front[1]),
+                                  float(yaw_to_sumo_angle(car.state[2])), keepRoute=1)
+        self.sim.vehicle.setPreviousSpeed(vid, float(max(car.state[3], 0.0)))
 
     def _forget(self, vid: str, cause: str) -> None:
         car = self.driven.pop(vid)

@@ -19,6 +19,7 @@ from kigras_sumo.constants import DT_LOG
 from kigras_sumo.data.sumo_network import read_network
 from kigras_sumo.sumo.controller import KigrasController, TakeoverConfig, _listener
 from kigras_sumo.sumo.record import network_of
+from kigras_sumo.sumo.stats import RunStats, trip_summary
 
 COLLISIONS = ["--collision.action", "warn", "--collision.check-junctions", "true",
               "--collision.mingap-factor", "0"]
@@ -45,14 +46,13 @@ def run(cfg: Path, out: Path, model, takeover: TakeoverConfig, end: float | None
     ctl = KigrasController(sim, model, net, takeover)
     listener = _listener(sim, ctl)
     ctl.listener_id = sim.addStepListener(listener)
-    stats = {"collisions_driven": 0, "collisions_all": 0, "teleports": 0,
-             "driven_distance_m": 0.0}
+    stats = RunStats()
     start = time.perf_counter()
     try:
         while sim.simulation.getMinExpectedNumber() > 0 and (
                 end is None or sim.simulation.getTime() < end - 1e-9):
             sim.simulationStep()
-            _account(sim, ctl, stats)
+            stats.update(sim, ctl)
             if progress is not None:
                 progress(sim.simulation.getDeltaT())
         simulated = sim.simulation.getTime()
@@ -60,29 +60,14 @@ def run(cfg: Path, out: Path, model, takeover: TakeoverConfig, end: float | None
     finally:
         sim.close()
     wall = time.perf_counter() - start
-    stats.pop("_overlapping", None)
     summary = {"scenario": str(cfg), "simulated_s": simulated, "wall_s": wall,
                "real_time_factor": simulated / wall if wall > 0 else None,
                "vehicles_driven": ctl.counters.driven, "decisions": ctl.counters.decisions,
                "decisions_per_s": ctl.counters.decisions / wall if wall > 0 else None,
                "releases": dict(ctl.counters.releases), "controller_errors": ctl.counters.errors,
-               **stats, "takeover": asdict(takeover)}
+               **stats.summary(ctl.counters.releases),
+               "trips": trip_summary(out / "tripinfo.xml", ctl.counters.ids),
+               "takeover": asdict(takeover)}
     with atomic_write(out / "summary.json", "w") as f:
         json.dump(summary, f, indent=2)
     return summary
-
-
-def _account(sim, ctl: KigrasController, stats: dict) -> None:
-    """Collisions (all, and those involving driven vehicles), teleports, driven distance.
-
-    SUMO lists a colliding pair at every step it overlaps; a collision is counted once, at
-    the step the pair starts to overlap."""
-    pairs = {frozenset((c.collider, c.victim)) for c in sim.simulation.getCollisions()}
-    for pair in pairs - stats.setdefault("_overlapping", set()):
-        stats["collisions_all"] += 1
-        if any(v in ctl.driven for v in pair):
-            stats["collisions_driven"] += 1
-    stats["_overlapping"] = pairs
-    stats["teleports"] += sim.simulation.getStartingTeleportNumber()
-    dt = sim.simulation.getDeltaT()
-    stats["driven_distance_m"] += sum(car.state[3] for car in ctl.driven.values()) * dt

@@ -1,0 +1,114 @@
+"""What a run with learned drivers did: collisions, teleports, distance, route completion, trips.
+
+Two collision counts: SUMO's own (``simulation.getCollisions``, which checks vehicles along
+lanes and at junctions, so a moved vehicle overlapping a neighbour in the next lane goes
+unseen) and ours — any pair of boxes with rounded corners (the Sim Agents rule, as in the
+evaluation) at negative distance with at least one driven vehicle. A pair counts once, at
+the step it starts to overlap.
+"""
+
+from __future__ import annotations
+
+import xml.etree.ElementTree as ET
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+from scipy.spatial import cKDTree
+
+from kigras_sumo.metrics.features import rounded_box_distance
+from kigras_sumo.tokens import WorldState
+
+REACH_M = 20.0  # two boxes farther apart than this (centre to centre) cannot touch
+
+
+def overlapping_pairs(world: WorldState, rows: np.ndarray) -> list[tuple[int, int]]:
+    """Pairs (i, j), i < j, of agents of ``world`` whose rounded boxes overlap, with i or j
+    in ``rows`` (the driven ones)."""
+    if len(rows) == 0 or len(world.xy) < 2:
+        return []
+    tree = cKDTree(world.xy)
+    cand = {(min(i, j), max(i, j)) for i, near in zip(rows, tree.query_ball_point(
+        world.xy[rows], REACH_M), strict=True) for j in near if j != i}
+    if not cand:
+        return []
+    a, b = np.array(sorted(cand)).T
+    d = rounded_box_distance(world.xy[a], world.yaw[a], world.length[a], world.width[a],
+                             world.xy[b], world.yaw[b], world.length[b], world.width[b])
+    return [(int(i), int(j)) for i, j in zip(a[d < 0], b[d < 0], strict=True)]
+
+
+@dataclass
+class RunStats:
+    """Running totals of a run, updated after every SUMO step by :meth:`update`."""
+
+    collisions_all: int = 0
+    collisions_driven: int = 0
+    overlaps_driven: int = 0
+    teleports: int = 0
+    driven_distance_m: float = 0.0
+    driven_time_s: float = 0.0
+    _sumo_pairs: set = field(default_factory=set, repr=False)
+    _own_pairs: set = field(default_factory=set, repr=False)
+
+    def update(self, sim, ctl) -> None:
+        """Account the step SUMO just made (``ctl`` the KigrasController)."""
+        pairs = {frozenset((c.collider, c.victim)) for c in sim.simulation.getCollisions()}
+        for pair in pairs - self._sumo_pairs:
+            self.collisions_all += 1
+            self.collisions_driven += any(v in ctl.driven for v in pair)
+        self._sumo_pairs = pairs
+        live = ctl.live
+        if live is not None and ctl.driven:
+            index = {v: i for i, v in enumerate(live.ids)}
+            rows = np.array([index[v] for v in ctl.driven if v in index], dtype=np.int64)
+            own = {frozenset((live.ids[i], live.ids[j]))
+                   for i, j in overlapping_pairs(live.world, rows)}
+            self.overlaps_driven += len(own - self._own_pairs)
+            self._own_pairs = own
+        self.teleports += sim.simulation.getStartingTeleportNumber()
+        dt = sim.simulation.getDeltaT()
+        self.driven_distance_m += sum(car.state[3] for car in ctl.driven.values()) * dt
+        self.driven_time_s += len(ctl.driven) * dt
+
+    def summary(self, releases: dict[str, int]) -> dict:
+        """The totals, per 1,000 driven vehicle-km, and the route completion of releases."""
+        km = self.driven_distance_m / 1000.0
+        done = {k: v for k, v in releases.items() if k != "detach"}  # detach: run ended
+        finished = sum(done.values())
+        per_km = (lambda n: 1000.0 * n / km if km > 0 else None)  # noqa: E731
+        return {"collisions_all": self.collisions_all,
+                "collisions_driven": self.collisions_driven,
+                "overlaps_driven": self.overlaps_driven,
+                "collisions_driven_per_1000_km": per_km(self.collisions_driven),
+                "overlaps_driven_per_1000_km": per_km(self.overlaps_driven),
+                "teleports": self.teleports,
+                "driven_distance_km": km, "driven_time_s": self.driven_time_s,
+                "driven_mean_speed_mps": (self.driven_distance_m / self.driven_time_s
+                                          if self.driven_time_s > 0 else None),
+                "releases_finished": finished,
+                "route_completion": releases.get("route_end", 0) / finished if finished else None,
+                "offroad_release_rate": (releases.get("offroad", 0) + releases.get("lost_lane", 0))
+                / finished if finished else None}
+
+
+def trip_summary(tripinfo: Path, driven: set[str]) -> dict:
+    """Trips of ``tripinfo.xml`` (SUMO's output) split into vehicles ever driven by the
+    model and the others: count, mean duration (s), mean speed (m/s), mean time loss (s)."""
+    groups: dict[str, list[tuple[float, float, float]]] = {"driven": [], "sumo": []}
+    if not tripinfo.is_file():
+        return {}
+    for _, el in ET.iterparse(tripinfo):
+        if el.tag != "tripinfo":
+            continue
+        dur, length = float(el.get("duration", 0)), float(el.get("routeLength", 0))
+        groups["driven" if el.get("id") in driven else "sumo"].append(
+            (dur, length / dur if dur > 0 else 0.0, float(el.get("timeLoss", 0))))
+        el.clear()
+    out = {}
+    for name, rows in groups.items():
+        a = np.array(rows).reshape(-1, 3)
+        out[name] = {"trips": len(a), **({} if not len(a) else {
+            "mean_duration_s": float(a[:, 0].mean()), "mean_speed_mps": float(a[:, 1].mean()),
+            "mean_time_loss_s": float(a[:, 2].mean())})}
+    return out
