@@ -5,7 +5,8 @@
   within 45° of it; straight on past its end), its speed set by the Intelligent Driver
   Model against the nearest agent ahead on that path (simulated agents see each other:
   the baseline is reactive). Desired speed = the agent's highest logged speed in the
-  history, at least 5 m/s.
+  history, at least 5 m/s. It starts where the agent is and joins its lane centre over
+  BLEND_S (a jump onto the lane would be a speed spike); braking is bounded by B_MAX.
 """
 
 from __future__ import annotations
@@ -18,6 +19,10 @@ from kigras_sumo.constants import DT_LOG
 from kigras_sumo.geometry import wrap_angle
 from kigras_sumo.roadmap import densify
 from kigras_sumo.types import MapType, Scene
+
+
+BLEND_S = 2.0  # s to join the lane centre from the current position
+B_MAX = 9.0  # m/s², the hardest braking (IDM alone is unbounded when the gap closes)
 
 
 @dataclass(frozen=True)
@@ -85,14 +90,17 @@ def lane_idm(scene: Scene, driven: np.ndarray, c: int, r: int,
     pts, hdg = _paths(scene, tr.xy[driven, c], tr.yaw[driven, c], 40.0 * f * DT_LOG + 10)
     s = np.zeros(len(driven))
     out = np.zeros((len(driven), f, 4))
+    offset = tr.xy[driven, c] - pts[:, 0]  # (D, 2) from the lane centre, blended away
     for t in range(f):
         k = np.minimum((s / 0.5).astype(int), pts.shape[1] - 1)
-        xy, yaw = pts[np.arange(len(driven)), k], hdg[np.arange(len(driven)), k]
+        w = 0.5 * (1 + np.cos(np.pi * min(t * DT_LOG / BLEND_S, 1.0)))  # 1 → 0, smooth
+        xy = pts[np.arange(len(driven)), k] + w * offset
+        yaw = hdg[np.arange(len(driven)), k]
         out[:, t] = np.column_stack([xy, yaw, v])
         if t == f - 1:
             break
         gap, dv = _leaders(scene, c + t, driven, xy, yaw, v)
-        a = idm_accel(v, v0, gap, dv, params)
+        a = np.maximum(idm_accel(v, v0, gap, dv, params), -B_MAX)
         v_new = np.maximum(v + a * DT_LOG, 0.0)
         s = s + 0.5 * (v + v_new) * DT_LOG
         v = v_new

@@ -224,6 +224,8 @@ def _add_evaluate(sub: argparse._SubParsersAction) -> None:
                    help="any of kigras, cv (constant velocity), idm (lane-keeping IDM), log")
     p.add_argument("--rollouts", type=int, default=32)
     p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--top-p", type=float, default=None, help="nucleus mass (default 0.95)")
+    p.add_argument("--pictures", type=int, default=3, help="scenes whose rollouts are drawn")
     p.add_argument("--out", required=True, type=Path)
     p.set_defaults(run=_run_evaluate)
 
@@ -235,6 +237,7 @@ def _run_evaluate(args: argparse.Namespace) -> int:
     from kigras_sumo.evaluate import METHODS, evaluate
     from kigras_sumo.load import load_model
     from kigras_sumo.rollout import RolloutConfig
+    from kigras_sumo.sampling import SamplingConfig
 
     methods = [m.strip() for m in args.methods.split(",") if m.strip()]
     bad = set(methods) - set(METHODS)
@@ -242,12 +245,19 @@ def _run_evaluate(args: argparse.Namespace) -> int:
         raise DataError("--methods", f"unknown methods {sorted(bad)}; choose from {METHODS}")
     model = load_model(args.model) if "kigras" in methods else None
     files = find_sources(args.scenes)
-    cfg = RolloutConfig(num_rollouts=args.rollouts, seed=args.seed)
+    try:
+        sampling = SamplingConfig(top_p=args.top_p) if args.top_p else SamplingConfig()
+        cfg = RolloutConfig(num_rollouts=args.rollouts, seed=args.seed, sampling=sampling)
+    except ValueError as e:
+        raise DataError("--rollouts/--top-p", str(e)) from None
     with tqdm(total=len(files), desc="evaluate", unit="scene") as bar:
-        result = evaluate(files, methods, model, cfg, args.out, progress=bar.update)
+        result = evaluate(files, methods, model, cfg, args.out, progress=bar.update,
+                          pictures=args.pictures)
     print()
     print((args.out / "report.md").read_text())
-    print(f"{result['seconds']:.0f} s; wrote {args.out / 'metrics.json'}")
+    for m, t in result["seconds_per_scene"].items():
+        print(f"  {m:7s} {t['simulate']:.2f} s to simulate, {t['score']:.2f} s to score a scene")
+    print(f"{result['seconds']:.0f} s; wrote {args.out / 'metrics.json'}, report.md and PNGs")
     return 0
 
 

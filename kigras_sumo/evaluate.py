@@ -23,7 +23,8 @@ from kigras_sumo.constants import DT_LOG
 from kigras_sumo.data.tokenize import read_source
 from kigras_sumo.kinematics import ctra_rollout
 from kigras_sumo.metrics.map_features import edge_segments
-from kigras_sumo.metrics.sim_agents import SceneScores, score_scene
+from kigras_sumo.metrics.sim_agents import HIST, SceneScores, score_scene
+from kigras_sumo.plots import plot_histograms, plot_rollouts
 from kigras_sumo.rollout import RolloutConfig, rollout
 from kigras_sumo.tokens import StaticMap
 from kigras_sumo.types import Scene
@@ -53,15 +54,22 @@ def logged(scene: Scene, driven: np.ndarray, c: int, r: int) -> np.ndarray:
     return np.broadcast_to(s, (r,) + s.shape).copy()
 
 
-def evaluate_scene(scene: Scene, method: str, model, cfg: RolloutConfig) -> SceneScores:
-    """One method's scores on one scene."""
-    c, seg = cfg.current, edge_segments(scene.roadmap)
+def simulate(scene: Scene, method: str, model, cfg: RolloutConfig
+             ) -> tuple[np.ndarray, np.ndarray]:
+    """One method's futures of the scene: states (R, D, F, 4) and the driven agents (D,)."""
+    c = cfg.current
     if method == "kigras":
         res = rollout(model, scene, StaticMap.build(scene.roadmap), cfg)
-        return score_scene(scene, res.states, res.agents, c, seg)
+        return res.states, res.agents
     driven = np.nonzero(scene.agents.valid[:, c])[0]
     make = {"cv": constant_velocity, "idm": lane_idm, "log": logged}[method]
-    return score_scene(scene, make(scene, driven, c, cfg.num_rollouts), driven, c, seg)
+    return make(scene, driven, c, cfg.num_rollouts), driven
+
+
+def evaluate_scene(scene: Scene, method: str, model, cfg: RolloutConfig) -> SceneScores:
+    """One method's scores on one scene."""
+    states, driven = simulate(scene, method, model, cfg)
+    return score_scene(scene, states, driven, cfg.current, edge_segments(scene.roadmap))
 
 
 def _mean(rows: list[SceneScores]) -> dict:
@@ -76,32 +84,63 @@ def _mean(rows: list[SceneScores]) -> dict:
 
 
 def evaluate(paths: Sequence[Path], methods: Sequence[str], model, cfg: RolloutConfig,
-             out: Path, progress: Callable[[int], None] | None = None) -> dict:
-    """Score ``methods`` on every scene (with ≥ 1 s of future); writes metrics and report."""
+             out: Path, progress: Callable[[int], None] | None = None, pictures: int = 3
+             ) -> dict:
+    """Score ``methods`` on every scene (with ≥ 1 s of future); writes metrics.json,
+    report.md, the rollouts of the first ``pictures`` scenes (of the first method other
+    than the log) and the feature histograms."""
     start = time.perf_counter()
     per: dict[str, dict[str, list[SceneScores]]] = {m: {} for m in methods}
+    shown = next((m for m in methods if m != "log"), None)
+    drawn, timing = 0, {}
     for path in paths:
         scene = read_source(path)
         too_short = scene.agents.num_steps <= cfg.current + 10
-        if too_short or not scene.agents.valid[:, cfg.current].any():
-            if progress is not None:
-                progress(1)
-            continue
-        for m in methods:
-            for site in (scene.site, "all"):
-                per[m].setdefault(site, []).append(evaluate_scene(scene, m, model, cfg))
+        if not (too_short or not scene.agents.valid[:, cfg.current].any()):
+            seg = edge_segments(scene.roadmap)
+            for m in methods:
+                t0 = time.perf_counter()
+                states, driven = simulate(scene, m, model, cfg)
+                t1 = time.perf_counter()
+                scores = score_scene(scene, states, driven, cfg.current, seg)
+                timing.setdefault(m, []).append((t1 - t0, time.perf_counter() - t1))
+                for site in (scene.site, "all"):
+                    per[m].setdefault(site, []).append(scores)
+                if m == shown and drawn < pictures:
+                    plot_rollouts(scene, states, driven, cfg.current,
+                                  out / f"rollouts_{drawn}_{Path(scene.source).stem}.png",
+                                  f"{m}: {Path(scene.source).stem}, {cfg.num_rollouts} rollouts"
+                                  " (black: 1 s history, dashed: the log)")
+                    drawn += 1
         if progress is not None:
             progress(1)
     metrics = {m: {site: _mean(rows) for site, rows in sites.items()} for m, sites in per.items()}
     result = {"metrics": metrics, "rollouts": cfg.num_rollouts, "current": cfg.current,
               "seconds": time.perf_counter() - start,
+              "seconds_per_scene": {m: {"simulate": float(np.mean([t[0] for t in v])),
+                                        "score": float(np.mean([t[1] for t in v]))}
+                                    for m, v in timing.items()},
               "sampling": asdict(replace(cfg.sampling))}
     out.mkdir(parents=True, exist_ok=True)
     with atomic_write(out / "metrics.json", "w") as f:
         json.dump(result, f, indent=2)
     with atomic_write(out / "report.md", "w") as f:
         f.write(report(metrics, cfg.num_rollouts))
+    if any(per.values()):
+        plot_histograms(_pooled(per), {k: (v.lo, v.hi) for k, v in HIST.items()},
+                        out / "histograms.png")
     return result
+
+
+def _pooled(per: dict[str, dict[str, list[SceneScores]]]) -> dict:
+    """method → feature → (simulated, logged) values pooled over every scene."""
+    out = {}
+    for m, sites in per.items():
+        rows = sites.get("all", [])
+        if rows:
+            out[m] = {k: tuple(np.concatenate([r.samples[k][i] for r in rows]) for i in (0, 1))
+                      for k in rows[0].samples}
+    return out
 
 
 def report(metrics: dict, rollouts: int) -> str:

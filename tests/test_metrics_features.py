@@ -124,3 +124,18 @@ def test_signed_edge_distance_equals_brute_force_near_and_far():
     ref = np.linalg.norm(a + t[..., None] * ab - q, axis=-1).min(1)
     np.testing.assert_allclose(np.abs(d[:-1]), ref, atol=1e-9)
     assert np.isinf(d[-1])
+
+
+def test_closed_form_rectangle_distance_equals_the_corner_one():
+    from kigras_sumo.geometry import box_corners
+    from kigras_sumo.metrics.features import rect_distance
+
+    rng = np.random.default_rng(0)
+    n = 20000
+    xy1, xy2 = rng.uniform(-5, 5, (2, n, 2))
+    yaw1, yaw2 = rng.uniform(-4, 4, (2, n))
+    l1, w1, l2, w2 = rng.uniform(0.5, 6, (4, n))
+    got = rect_distance(xy1, yaw1, l1 / 2, w1 / 2, xy2, yaw2, l2 / 2, w2 / 2)
+    ref = box_distance(box_corners(xy1, yaw1, l1, w1), box_corners(xy2, yaw2, l2, w2))
+    np.testing.assert_allclose(got, ref, atol=1e-9)
+    assert 0.1 < (got < 0).mean() < 0.9  # both overlapping and apart pairs were tried

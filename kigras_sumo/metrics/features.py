@@ -97,14 +97,45 @@ def box_distance(c1: np.ndarray, c2: np.ndarray) -> np.ndarray:
     return np.where(separation > 0, apart, separation)
 
 
+def rect_distance(xy1, yaw1, hl1, hw1, xy2, yaw2, hl2, hw2) -> np.ndarray:
+    """Signed distance (...) between rectangles given by centre (..., 2), yaw and half
+    length / width (...) (m) — what :func:`box_distance` gives for their corners, in closed
+    form: apart, the smallest corner-to-rectangle distance either way (exact for convex
+    polygons); overlapping, minus the smallest overlap over the 4 separating axes."""
+    dx, dy = xy2[..., 0] - xy1[..., 0], xy2[..., 1] - xy1[..., 1]
+    c1, s1, c2, s2 = np.cos(yaw1), np.sin(yaw1), np.cos(yaw2), np.sin(yaw2)
+    cd, sd = np.abs(c1 * c2 + s1 * s2), np.abs(s2 * c1 - c2 * s1)  # |cos|, |sin| of Δyaw
+    gaps = (np.abs(c1 * dx + s1 * dy) - hl1 - hl2 * cd - hw2 * sd,  # axes of box 1
+            np.abs(c1 * dy - s1 * dx) - hw1 - hl2 * sd - hw2 * cd,
+            np.abs(c2 * dx + s2 * dy) - hl2 - hl1 * cd - hw1 * sd,  # axes of box 2
+            np.abs(c2 * dy - s2 * dx) - hw2 - hl1 * sd - hw1 * cd)
+    separation = np.maximum(np.maximum(gaps[0], gaps[1]), np.maximum(gaps[2], gaps[3]))
+    apart = np.minimum(_corners_to_rect(dx, dy, c1, s1, hl1, hw1, c2, s2, hl2, hw2),
+                       _corners_to_rect(-dx, -dy, c2, s2, hl2, hw2, c1, s1, hl1, hw1))
+    return np.where(separation > 0, apart, separation)
+
+
+def _corners_to_rect(dx, dy, c1, s1, hl1, hw1, c2, s2, hl2, hw2) -> np.ndarray:
+    """Smallest distance from a corner of rectangle 1 (centre at −(dx, dy) from rectangle
+    2's centre) to rectangle 2."""
+    best = None
+    for a, b in ((1, 1), (1, -1), (-1, 1), (-1, -1)):
+        px = a * hl1 * c1 - b * hw1 * s1 - dx  # the corner relative to rectangle 2's centre
+        py = a * hl1 * s1 + b * hw1 * c1 - dy
+        lx = np.maximum(np.abs(c2 * px + s2 * py) - hl2, 0.0)
+        ly = np.maximum(np.abs(c2 * py - s2 * px) - hw2, 0.0)
+        d = np.hypot(lx, ly)
+        best = d if best is None else np.minimum(best, d)
+    return best
+
+
 def rounded_box_distance(xy1, yaw1, length1, width1, xy2, yaw2, length2, width2) -> np.ndarray:
     """Signed distance (...) between boxes with rounded corners (the Sim Agents rule):
     each box is shrunk by r = 0.7·min(L, W)/2 per side, then distance of the cores − r1 − r2."""
     r1 = 0.35 * np.minimum(length1, width1)
     r2 = 0.35 * np.minimum(length2, width2)
-    core1 = box_corners(xy1, yaw1, length1 - 2 * r1, width1 - 2 * r1)
-    core2 = box_corners(xy2, yaw2, length2 - 2 * r2, width2 - 2 * r2)
-    return box_distance(core1, core2) - r1 - r2
+    return rect_distance(xy1, yaw1, 0.5 * length1 - r1, 0.5 * width1 - r1,
+                         xy2, yaw2, 0.5 * length2 - r2, 0.5 * width2 - r2) - r1 - r2
 
 
 TTC_CAP_S = 5.0

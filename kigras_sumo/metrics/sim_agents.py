@@ -8,7 +8,7 @@ weighted sum of the ten feature scores (kinematic 0.20, interactive 0.45, map 0.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 
@@ -27,6 +27,7 @@ from kigras_sumo.types import AgentType, Scene
 
 HIST = {**SPECS, "time_to_collision": HistogramSpec(0.0, 5.0, 10, 0.10),
         "distance_to_road_edge": HistogramSpec(-20.0, 40.0, 10, 0.05)}
+SAMPLES = 4000
 EVENTS = {"collision": 0.25, "offroad": 0.25, "traffic_light_violation": 0.05}
 BUCKETS = {"kinematic": ["linear_speed", "linear_acceleration", "angular_speed",
                          "angular_acceleration"],
@@ -37,7 +38,9 @@ BUCKETS = {"kinematic": ["linear_speed", "linear_acceleration", "angular_speed",
 @dataclass(frozen=True)
 class SceneScores:
     """Feature scores, meta-metric and bucket scores of one scene, plus minADE (m) and the
-    collision / offroad rates of the driven agents in the rollouts and in the log."""
+    collision / offroad rates of the driven agents in the rollouts and in the log;
+    ``samples``: per histogram feature, ≤ SAMPLES valid simulated and logged values (float32,
+    for the histogram pictures)."""
 
     features: dict[str, float]
     meta: float
@@ -47,6 +50,7 @@ class SceneScores:
     offroad_rate: float
     log_collision_rate: float
     log_offroad_rate: float
+    samples: dict = field(default_factory=dict, repr=False, compare=False)
 
 
 def _world(scene: Scene, states: np.ndarray, driven: np.ndarray, c: int):
@@ -59,7 +63,9 @@ def _world(scene: Scene, states: np.ndarray, driven: np.ndarray, c: int):
     valid = np.broadcast_to(tr.valid[:, c:], (r,) + tr.valid[:, c:].shape).copy()
     xy[:, driven], yaw[:, driven] = states[..., :2], states[..., 2]
     speed[:, driven] = states[..., 3]
-    valid[:, driven] = True
+    # scored where the log is valid (Sim Agents): an agent that left the mapped area in the
+    # log is not judged, nor seen, where its rollouts drive on without a map
+    valid[:, driven] = tr.valid[driven, c:] & np.isfinite(states[..., :2]).all(-1)
     return xy, yaw, speed, valid
 
 
@@ -109,4 +115,11 @@ def score_scene(scene: Scene, states: np.ndarray, driven: np.ndarray, current: i
     ade = np.where(logged, err, 0).sum(-1) / np.maximum(logged.sum(-1), 1)  # (R, D)
     return SceneScores(feats, meta, buckets, float(ade.min(0).mean()),
                        float(sim_ev["collision"].mean()), float(sim_ev["offroad"].mean()),
-                       float(log_ev["collision"].mean()), float(log_ev["offroad"].mean()))
+                       float(log_ev["collision"].mean()), float(log_ev["offroad"].mean()),
+                       {k: (_sample(sim[k]), _sample(log[k])) for k in HIST})
+
+
+def _sample(m: MetricResult, n: int = SAMPLES) -> np.ndarray:
+    """At most n of the valid values (float32), a fixed subsample."""
+    v = m.value[m.valid].astype(np.float32)
+    return v if len(v) <= n else v[np.random.default_rng(0).choice(len(v), n, replace=False)]
