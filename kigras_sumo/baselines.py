@@ -20,7 +20,6 @@ from kigras_sumo.geometry import wrap_angle
 from kigras_sumo.roadmap import densify
 from kigras_sumo.types import MapType, Scene
 
-
 BLEND_S = 2.0  # s to join the lane centre from the current position
 B_MAX = 9.0  # m/s², the hardest braking (IDM alone is unbounded when the gap closes)
 

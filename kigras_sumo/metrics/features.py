@@ -12,7 +12,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from kigras_sumo.geometry import box_corners, wrap_angle
+from kigras_sumo.geometry import wrap_angle
 
 
 @dataclass(frozen=True)
