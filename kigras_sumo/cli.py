@@ -261,6 +261,50 @@ def _run_evaluate(args: argparse.Namespace) -> int:
     return 0
 
 
+def _add_carfollowing(sub: argparse._SubParsersAction) -> None:
+    p = sub.add_parser(
+        "carfollowing", help="KiGRAS vs IDM and Krauss (default, calibrated) on I-80 pairs",
+        description="Replay each leader, drive the follower: IDM and Krauss with SUMO's "
+                    "defaults and calibrated on the training pairs, and KiGRAS; spacing and "
+                    "speed RMSE and collisions on the validation pairs.")
+    p.add_argument("--data", type=Path, default=None,
+                   help="the pairs parquet (default: ../shared/data/ngsim/i80_carfollowing)")
+    p.add_argument("--model", type=Path, help="model file (default: the shipped one)")
+    p.add_argument("--rollouts", type=int, default=4, help="KiGRAS samples per pair")
+    p.add_argument("--no-kigras", action="store_true", help="rule-based models only")
+    p.add_argument("--out", required=True, type=Path)
+    p.set_defaults(run=_run_carfollowing)
+
+
+def _run_carfollowing(args: argparse.Namespace) -> int:
+    import json
+
+    from tqdm import tqdm
+
+    from kigras_sumo.atomic import atomic_write
+    from kigras_sumo.carfollowing import compare, report
+    from kigras_sumo.data.carfollowing import DEFAULT_PATH, read_pairs, split_pairs
+    from kigras_sumo.load import load_model
+    from kigras_sumo.plots import plot_gaps
+
+    train, val = split_pairs(read_pairs(args.data or DEFAULT_PATH))
+    model = None if args.no_kigras else load_model(args.model)
+    with tqdm(total=len(val) if model else 0, desc="kigras", unit="pair") as bar:
+        metrics, gaps = compare(model, train, val, args.rollouts, bar.update)
+    args.out.mkdir(parents=True, exist_ok=True)
+    with atomic_write(args.out / "metrics.json", "w") as f:
+        json.dump({"train_pairs": len(train), "val_pairs": len(val), "methods": metrics}, f,
+                  indent=2)
+    text = report(metrics)
+    with atomic_write(args.out / "report.md", "w") as f:
+        f.write(text)
+    show = list(range(min(4, len(val))))
+    plot_gaps({m: g[show] for m, g in gaps.items()}, [val[k].num_steps for k in show],
+              [val[k].pair_id for k in show], args.out / "gaps.png")
+    print("\n" + text + f"wrote {args.out}/metrics.json, report.md, gaps.png")
+    return 0
+
+
 def _add_run(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser("run", help="run a SUMO scenario with learned drivers",
                        description="Run SCENARIO.sumocfg under libsumo; KiGRAS drivers take "
@@ -337,6 +381,7 @@ def build_parser() -> argparse.ArgumentParser:
     _add_record(sub)
     _add_train(sub)
     _add_evaluate(sub)
+    _add_carfollowing(sub)
     _add_run(sub)
     _add_demo(sub)
     return parser

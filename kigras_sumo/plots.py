@@ -92,3 +92,23 @@ def plot_histograms(samples: dict[str, dict[str, tuple[np.ndarray, np.ndarray]]]
     axes[0].legend(fontsize=8)
     fig.tight_layout()
     _save(plt, fig, path)
+
+
+def plot_gaps(gaps: dict[str, np.ndarray], lengths: list[int], ids: list[str], path: Path,
+              dt: float = 0.1) -> None:
+    """Bumper gaps over time of a few pairs: one panel per pair, one line per method
+    (``gaps``: method → (P, T) m; ``lengths``: valid steps of each pair)."""
+    n = len(ids)
+    plt, fig, axes = _figure(nrows=1, ncols=n, figsize=(4.2 * n, 3.4), squeeze=False)
+    for k, ax in enumerate(axes[0]):
+        t = np.arange(lengths[k]) * dt
+        for method, g in gaps.items():
+            style = dict(color="k", lw=2.0) if method == "log" else dict(lw=1.1)
+            ax.plot(t, g[k, :lengths[k]], label=method, **style)
+        ax.axhline(0.0, color="#c0392b", lw=0.8)
+        ax.set_title(f"pair {ids[k]}", fontsize=10)
+        ax.set_xlabel("t (s)")
+    axes[0, 0].set_ylabel("gap to the leader (m)")
+    axes[0, 0].legend(fontsize=7)
+    fig.tight_layout()
+    _save(plt, fig, path)

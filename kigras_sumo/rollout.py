@@ -106,12 +106,15 @@ def _warm(model: KigrasModel, cache: TemporalCache, prev: torch.Tensor, scene: S
 
 @torch.inference_mode()
 def rollout(model: KigrasModel, scene: Scene, static: StaticMap,
-            cfg: RolloutConfig = RolloutConfig()) -> RolloutResult:
-    """Simulate the scene's agents valid at ``cfg.current`` in R rollouts."""
+            cfg: RolloutConfig = RolloutConfig(), driven: np.ndarray | None = None
+            ) -> RolloutResult:
+    """Simulate the scene's agents valid at ``cfg.current`` (or the rows ``driven`` of
+    them) in R rollouts; the other agents are replayed from the log."""
     tr, c, r = scene.agents, cfg.current, cfg.num_rollouts
     if tr.dt != DT_LOG or c >= tr.num_steps:
         raise ValueError("rollout: the scene must be at DT_LOG and longer than its history")
-    driven = np.nonzero(tr.valid[:, c])[0]
+    valid_now = np.nonzero(tr.valid[:, c])[0]
+    driven = valid_now if driven is None else np.intersect1d(valid_now, driven)
     d = len(driven)
     hist = _history(tr, c)
     cache = TemporalCache(model, capacity=r * d)

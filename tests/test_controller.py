@@ -87,8 +87,10 @@ def test_removed_vehicles_and_model_errors_do_not_stop_the_simulation(sim):
     assert ctl.counters.errors > 0
     model.encode = real
     before = ctl.counters.decisions
-    for _ in range(10):
+    for _ in range(300):  # the next takeover may wait for a vehicle to come
         sim.simulationStep()
+        if ctl.counters.decisions > before:
+            break
     assert ctl.counters.decisions > before  # it recovers
     held = list(ctl.driven)
     ctl.detach()

@@ -64,6 +64,8 @@ class _Driven:
     action: np.ndarray
     route: tuple[str, ...]  # the demand's route: moveToXY may replace SUMO's copy
     route_index: int
+    length: float
+    width: float
     speed_mode: int
     lane_change_mode: int
     speed_factor: float
@@ -105,11 +107,23 @@ class KigrasController:
         self._pattern = re.compile(takeover.ids) if takeover.ids else None
         self.listener_id: int | None = None
         self.live = None  # the world as last read (after SUMO's step, before our moves)
+        self.live_time = -1.0  # … and when
+        self._seen_all = False
+        self._last_time = -math.inf
+        self._static: dict = {}  # vehicle id → length, width, type (read once)
 
     # -- the step listener ------------------------------------------------------------
     def step(self, t: float = 0.0) -> bool:
-        """Called by SUMO after every simulation step; never raises, always True."""
+        """Called by SUMO after every simulation step; never raises. Returns True, or False
+        (SUMO then drops the listener) once the simulation it was attached to is gone:
+        libsumo keeps step listeners across ``close()`` and ``start()``."""
         try:
+            now = self.sim.simulation.getTime()
+            if now < self._last_time - 1e-9:  # time ran backwards: a new simulation
+                self.driven.clear()
+                self.listener_id = None
+                return False
+            self._last_time = now
             self._step()
         except Exception:  # noqa: BLE001 - a controller error must not stop the simulation
             self.counters.errors += 1
@@ -118,13 +132,20 @@ class KigrasController:
     def _step(self) -> None:
         sim = self.sim
         now, dt = sim.simulation.getTime(), sim.simulation.getDeltaT()
-        live = self.live = read_agents(sim)
-        index = {v: i for i, v in enumerate(live.ids)}
-        for vid in [v for v in self.driven if v not in index]:
+        present = self._select_new()
+        for vid in [v for v in self.driven if v not in present]:
             self._forget(vid, "vanished")
-        self._release_checks(live, index)
-        if _on_grid(now):
-            self._record_history(live, index)
+        for vid in [v for v in self.history if v not in present]:
+            del self.history[vid]
+        self._release_checks()
+        live, index = None, {}
+        decides = math.ceil(now / DT_MODEL - 1e-6) * DT_MODEL < now + dt - 1e-9
+        if decides and (self.driven or self.history):  # the world only when it is needed
+            live = self.live = read_agents(sim, self._static)
+            self.live_time = now
+            index = {v: i for i, v in enumerate(live.ids)}
+            if _on_grid(now):
+                self._record_history(live, index)
         self._advance(live, index, now, dt)
 
     # -- selection, history and takeover ----------------------------------------------
@@ -139,18 +160,29 @@ class KigrasController:
                                   or self._rng.random() < tk.fraction)
         return self.selected[vid]
 
+    def _select_new(self) -> set[str]:
+        """Decide for every vehicle that departed (all present ones on the first call)
+        whether it is to be driven; returns the ids present now."""
+        sim = self.sim
+        present = set(sim.vehicle.getIDList())
+        new = present if not self._seen_all else sim.simulation.getDepartedIDList()
+        self._seen_all = True
+        for vid in new:
+            if vid in present and vid not in self.selected and self._wants(vid):
+                self.history[vid] = []
+        for vid in sim.simulation.getArrivedIDList():
+            self.selected.pop(vid, None)
+            self._static.pop(vid, None)
+        return present
+
     def _record_history(self, live, index: dict[str, int]) -> None:
         w = live.world
-        for vid in live.ids[~live.person]:
-            if vid in self.driven or not self._wants(vid):
-                continue
-            i = index[vid]
-            self.history.setdefault(vid, []).append(
-                np.array([w.xy[i, 0], w.xy[i, 1], w.yaw[i], w.speed[i]]))
-        for vid in [v for v in self.history if v not in index]:
-            del self.history[vid]
+        for vid, hist in self.history.items():
+            i = index.get(vid)
+            if i is not None:
+                hist.append(np.array([w.xy[i, 0], w.xy[i, 1], w.yaw[i], w.speed[i]]))
 
-    def _take_over(self, vid: str, state: np.ndarray) -> None:
+    def _take_over(self, vid: str, state: np.ndarray, live, index: dict[str, int]) -> None:
         sim = self.sim
         hist = self.history.pop(vid)
         slot = self.free.pop()
@@ -161,6 +193,8 @@ class KigrasController:
         self.prev[slot] = int(self.vocab.encode(guess))
         self.driven[vid] = _Driven(slot, state, np.zeros(2), tuple(sim.vehicle.getRoute(vid)),
                                    max(sim.vehicle.getRouteIndex(vid), 0),
+                                   float(live.world.length[index[vid]]),
+                                   float(live.world.width[index[vid]]),
                                    sim.vehicle.getSpeedMode(vid),
                                    sim.vehicle.getLaneChangeMode(vid),
                                    sim.vehicle.getSpeedFactor(vid))
@@ -182,13 +216,13 @@ class KigrasController:
             t = tau
             if abs(tau - now) < 1e-6:
                 for vid, hist in list(self.history.items()):
-                    if len(hist) >= need and self.free:
-                        self._take_over(vid, hist[-1].copy())
-            if self.driven:
+                    if len(hist) >= need and self.free and vid in index:
+                        self._take_over(vid, hist[-1].copy(), live, index)
+            if self.driven and live is not None:
                 self._decide(live, index)
             tau += DT_MODEL
         self._integrate(end - t)
-        self._move(live, index)
+        self._move()
 
     def _integrate(self, h: float) -> None:
         if h <= 1e-9 or not self.driven:
@@ -217,10 +251,9 @@ class KigrasController:
             self.driven[v].action = u[k]
         self.counters.decisions += len(vids)
 
-    def _move(self, live, index: dict[str, int]) -> None:
+    def _move(self) -> None:
         for vid, car in list(self.driven.items()):
-            length = live.world.length[index[vid]]
-            front = centre_to_front(car.state[:2], car.state[2], length)
+            front = centre_to_front(car.state[:2], car.state[2], car.length)
             try:
                 self.sim.vehicle.moveToXY(vid, "", -1, float(front[0]), float(front[1]),
                                           float(yaw_to_sumo_angle(car.state[2])), keepRoute=2)
@@ -228,15 +261,15 @@ class KigrasController:
                 self.release(vid, "error")
 
     # -- release -------------------------------------------------------------------------
-    def _release_checks(self, live, index: dict[str, int]) -> None:
+    def _release_checks(self) -> None:
         for vid, car in list(self.driven.items()):
             edge = self.sim.vehicle.getRoadID(vid)
             if edge in car.route[car.route_index:]:
                 car.route_index = car.route.index(edge, car.route_index)
-            lane = live.lane[index[vid]]
+            lane = self.sim.vehicle.getLaneID(vid)
             if not lane:
                 self.release(vid, "lost_lane")
-            elif self._outside(vid, lane, live.world.width[index[vid]]) > self.takeover.offroad_m:
+            elif self._outside(vid, lane, car.width) > self.takeover.offroad_m:
                 self.release(vid, "offroad")
             elif edge == car.route[-1]:
                 self.release(vid, "route_end")

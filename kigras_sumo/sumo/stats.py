@@ -58,8 +58,8 @@ class RunStats:
             self.collisions_all += 1
             self.collisions_driven += any(v in ctl.driven for v in pair)
         self._sumo_pairs = pairs
-        live = ctl.live
-        if live is not None and ctl.driven:
+        live = ctl.live  # fresh at decision instants (every 0.5 s): overlaps checked then
+        if live is not None and ctl.driven and ctl.live_time == sim.simulation.getTime():
             index = {v: i for i, v in enumerate(live.ids)}
             rows = np.array([index[v] for v in ctl.driven if v in index], dtype=np.int64)
             own = {frozenset((live.ids[i], live.ids[j]))

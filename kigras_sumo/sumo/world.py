@@ -31,26 +31,35 @@ class LiveAgents:
     person: np.ndarray
 
 
-def _read(domain, ids: list[str]) -> tuple[np.ndarray, ...]:
-    """Front-bumper xy (n, 2), SUMO angle (n,), speed, length, width of ``ids``."""
+def _read(domain, ids: list[str], static: dict | None, kind) -> tuple[np.ndarray, ...]:
+    """Front-bumper xy (n, 2), SUMO angle (n,), speed, length, width, AgentType of ``ids``;
+    the last three are read once per id when a ``static`` cache (id → them) is given."""
     n = len(ids)
     xy = np.array([domain.getPosition(i) for i in ids], dtype=float).reshape(n, 2)
     angle = np.array([domain.getAngle(i) for i in ids], dtype=float)
     speed = np.array([domain.getSpeed(i) for i in ids], dtype=float)
-    length = np.array([domain.getLength(i) for i in ids], dtype=float)
-    width = np.array([domain.getWidth(i) for i in ids], dtype=float)
-    return xy, angle, speed, length, width
+    cache = {} if static is None else static
+    for i in ids:
+        if i not in cache:
+            cache[i] = (domain.getLength(i), domain.getWidth(i), kind(i))
+    fixed = np.array([cache[i] for i in ids], dtype=float).reshape(n, 3)
+    return xy, angle, speed, fixed[:, 0], fixed[:, 1], fixed[:, 2].astype(np.int8)
 
 
-def read_agents(sim: ModuleType) -> LiveAgents:
-    """Every vehicle and person of the running simulation, as box centres (bulk reads)."""
+def read_agents(sim: ModuleType, static: dict | None = None) -> LiveAgents:
+    """Every vehicle and person of the running simulation, as box centres (bulk reads).
+    ``static``: a dict kept by the caller so that sizes and types are read once per id."""
     vids, pids = list(sim.vehicle.getIDList()), list(sim.person.getIDList())
-    parts = [_read(sim.vehicle, vids), _read(sim.person, pids)]
-    xy, angle, speed, length, width = (np.concatenate(p) for p in zip(*parts, strict=True))
+
+    def vehicle_type(v: str) -> int:
+        return int(_VCLASS_TYPE.get(sim.vehicle.getVehicleClass(v), AgentType.VEHICLE))
+
+    parts = [_read(sim.vehicle, vids, static, vehicle_type),
+             _read(sim.person, pids, None, lambda _: int(AgentType.PEDESTRIAN))]
+    xy, angle, speed, length, width, agent_type = (np.concatenate(p)
+                                                   for p in zip(*parts, strict=True))
     yaw = sumo_angle_to_yaw(angle)
     centre = front_to_centre(xy, yaw, length)
-    vtype = [_VCLASS_TYPE.get(sim.vehicle.getVehicleClass(v), AgentType.VEHICLE) for v in vids]
-    agent_type = np.array(vtype + [AgentType.PEDESTRIAN] * len(pids), dtype=np.int8)
     lanes = [sim.vehicle.getLaneID(v) for v in vids] + [""] * len(pids)
     world = WorldState(centre, yaw, speed, length, width, agent_type,
                        np.ones(len(vids) + len(pids), bool))

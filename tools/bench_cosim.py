@@ -1,0 +1,126 @@
+"""Benchmark the SUMO plugin on a city-size scenario; prints JSON.
+
+    python tools/bench_cosim.py [--grid 10] [--driven 0,100,500,1000] [--window 30]
+                                [--warmup 400] [--model PATH] [--out F]
+
+Builds (once, cached under ``out/bench_city``) a ``netgenerate`` grid of N × N signalised
+junctions (200 m blocks, 2 lanes per direction, 50 km/h) and ``randomTrips`` demand that
+keeps well over 1,000 vehicles in the network. For each count N of driven vehicles, a
+fresh libsumo run is warmed up for ``--warmup`` simulated seconds in plain SUMO, then the
+controller is attached (``fraction=1``, ``capacity=N``: at most N driven at once; the
+first 5 s of takeover are not timed) and ``--window`` simulated seconds are timed. The
+same window in plain SUMO (no controller) and with the controller attached but driving
+nobody are timed in the same run: the ratios are what to compare across machines.
+"""
+
+from __future__ import annotations
+
+import argparse
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from bench_kinematics import emit, machine  # noqa: E402
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def make_city(folder: Path, n: int, period: float) -> Path:
+    """The grid network, its random trips and a .sumocfg (cached)."""
+    import sumo
+
+    folder.mkdir(parents=True, exist_ok=True)
+    net, trips, cfg = folder / "city.net.xml", folder / "city.trips.xml", folder / "city.sumocfg"
+    env = {"SUMO_HOME": sumo.SUMO_HOME, "PATH": f"{sumo.SUMO_HOME}/bin"}
+    if not net.exists():
+        subprocess.run([f"{sumo.SUMO_HOME}/bin/netgenerate", "--grid", "--grid.number", str(n),
+                        "--grid.length", "200", "--grid.attach-length", "100",
+                        "--default.lanenumber", "2", "--default.speed", "13.89",
+                        "--tls.guess", "true", "--output-file", str(net)],
+                       check=True, capture_output=True, env=env)
+    if not trips.exists():
+        subprocess.run([sys.executable, f"{sumo.SUMO_HOME}/tools/randomTrips.py", "-n", str(net),
+                        "-o", str(trips), "-e", "3600", "-p", str(period), "--fringe-factor",
+                        "5", "--min-distance", "600", "--seed", "1", "--validate"],
+                       check=True, capture_output=True, env=env)
+    cfg.write_text(f"""<configuration>
+  <input><net-file value="{net.name}"/><route-files value="{trips.name}"/></input>
+  <time><begin value="0"/><end value="3600"/><step-length value="0.1"/></time>
+  <processing><time-to-teleport value="-1"/></processing>
+  <report><no-step-log value="true"/><no-warnings value="true"/></report>
+</configuration>
+""")
+    return cfg
+
+
+def run_once(cfg: Path, net, model, driven: int | None, warmup: float, window: float) -> dict:
+    """One libsumo run: warm up, attach (unless ``driven`` is None), time the window."""
+    import libsumo as sim
+
+    from kigras_sumo.sumo.controller import KigrasController, TakeoverConfig, _listener
+    from kigras_sumo.sumo.run import COLLISIONS
+
+    sim.start(["sumo", "-c", str(cfg), "--seed", "0", *COLLISIONS])
+    try:
+        while sim.simulation.getTime() < warmup - 1e-9:
+            sim.simulationStep()
+        ctl = None
+        if driven is not None:
+            ctl = KigrasController(sim, model, net, TakeoverConfig(
+                fraction=1.0 if driven else 0.0, capacity=max(driven, 1)))
+            ctl._listener = _listener(sim, ctl)
+            ctl.listener_id = sim.addStepListener(ctl._listener)
+        for _ in range(50):  # takeover needs 1 s of history; not timed (plain SUMO too)
+            sim.simulationStep()
+        before = ctl.counters.decisions if ctl else 0
+        vehicles, t0 = [], time.perf_counter()
+        steps = round(window / sim.simulation.getDeltaT())
+        for k in range(steps):
+            sim.simulationStep()
+            if k % 50 == 0:
+                vehicles.append(sim.vehicle.getIDCount())
+        wall = time.perf_counter() - t0
+        out = {"wall_s": wall, "real_time_factor": window / wall,
+               "vehicles_in_network": float(sum(vehicles) / len(vehicles))}
+        if ctl is not None:
+            dec = ctl.counters.decisions - before
+            out.update(driven_now=len(ctl.driven), decisions=dec, decisions_per_s=dec / wall,
+                       controller_errors=ctl.counters.errors)
+        return out
+    finally:
+        if ctl is not None:
+            ctl.detach()
+        sim.close()
+
+
+def main(argv: list[str] | None = None) -> int:
+    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    p.add_argument("--grid", type=int, default=10)
+    p.add_argument("--period", type=float, default=0.2, help="randomTrips period (s)")
+    p.add_argument("--driven", default="0,100,500,1000")
+    p.add_argument("--window", type=float, default=30.0, help="timed simulated seconds")
+    p.add_argument("--warmup", type=float, default=400.0, help="plain-SUMO seconds first")
+    p.add_argument("--model", type=Path)
+    p.add_argument("--out", type=Path)
+    args = p.parse_args(argv)
+    from kigras_sumo.data.sumo_network import read_network
+    from kigras_sumo.load import load_model
+
+    cfg = make_city(ROOT / "out" / "bench_city" / f"grid{args.grid}", args.grid, args.period)
+    net, model = read_network(cfg.parent / "city.net.xml"), load_model(args.model)
+    plain = run_once(cfg, net, model, None, args.warmup, args.window)
+    runs = {}
+    for n in (int(x) for x in args.driven.split(",")):
+        runs[str(n)] = r = run_once(cfg, net, model, n, args.warmup, args.window)
+        r["wall_vs_plain_sumo"] = r["wall_s"] / plain["wall_s"]
+        print(f"driven {n}: {r}", file=sys.stderr)
+    emit({"benchmark": "cosim", "machine": machine(), "grid": args.grid,
+          "lanes": len(net.roadmap.lane_ids), "window_s": args.window, "warmup_s": args.warmup,
+          "plain_sumo": plain, "driven": runs}, args.out)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
