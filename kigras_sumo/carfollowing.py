@@ -192,9 +192,7 @@ def compare(model, train: list[FollowingPair], val: list[FollowingPair], rollout
         rows = []
         for k, pair in enumerate(val):
             g, v = kigras_follow(model, pair, rollouts, seed=k)
-            one = Batch.of([pair] * rollouts)
-            pad = lambda x: np.pad(x, ((0, 0), (0, one.mask.shape[1] - x.shape[1])))  # noqa: E731
-            rows.append((scores(pad(g), pad(v), one), g[0]))
+            rows.append((scores(g, v, Batch.of([pair] * rollouts)), g[0]))
             if progress is not None:
                 progress(1)
         merged = {key: np.concatenate([r[0][key] for r in rows]) for key in rows[0][0]}
