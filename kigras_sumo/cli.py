@@ -6,6 +6,7 @@ import argparse
 import sys
 from pathlib import Path
 
+from kigras_sumo.cli_study import add_study_commands
 from kigras_sumo.errors import DataError
 
 
@@ -212,99 +213,6 @@ def _run_train(args: argparse.Namespace) -> int:
     return 0
 
 
-def _add_evaluate(sub: argparse._SubParsersAction) -> None:
-    p = sub.add_parser(
-        "evaluate", help="score a model (and baselines) on logged scenes, Sim Agents style",
-        description="Closed-loop rollouts from each scene's first second; realism features, "
-                    "meta-metric, minADE, collision and offroad rates per method and site.")
-    p.add_argument("--scenes", nargs="+", required=True, type=Path,
-                   help="scene sources: CommonRoad .xml, recorded .npz, .shf, or directories")
-    p.add_argument("--model", type=Path, help="model file (default: the shipped one)")
-    p.add_argument("--methods", default="kigras,cv,idm,log",
-                   help="any of kigras, cv (constant velocity), idm (lane-keeping IDM), log")
-    p.add_argument("--rollouts", type=int, default=32)
-    p.add_argument("--seed", type=int, default=0)
-    p.add_argument("--top-p", type=float, default=None, help="nucleus mass (default 0.95)")
-    p.add_argument("--pictures", type=int, default=3, help="scenes whose rollouts are drawn")
-    p.add_argument("--out", required=True, type=Path)
-    p.set_defaults(run=_run_evaluate)
-
-
-def _run_evaluate(args: argparse.Namespace) -> int:
-    from tqdm import tqdm
-
-    from kigras_sumo.data.tokenize import find_sources
-    from kigras_sumo.evaluate import METHODS, evaluate
-    from kigras_sumo.load import load_model
-    from kigras_sumo.rollout import RolloutConfig
-    from kigras_sumo.sampling import SamplingConfig
-
-    methods = [m.strip() for m in args.methods.split(",") if m.strip()]
-    bad = set(methods) - set(METHODS)
-    if bad:
-        raise DataError("--methods", f"unknown methods {sorted(bad)}; choose from {METHODS}")
-    model = load_model(args.model) if "kigras" in methods else None
-    files = find_sources(args.scenes)
-    try:
-        sampling = SamplingConfig(top_p=args.top_p) if args.top_p else SamplingConfig()
-        cfg = RolloutConfig(num_rollouts=args.rollouts, seed=args.seed, sampling=sampling)
-    except ValueError as e:
-        raise DataError("--rollouts/--top-p", str(e)) from None
-    with tqdm(total=len(files), desc="evaluate", unit="scene") as bar:
-        result = evaluate(files, methods, model, cfg, args.out, progress=bar.update,
-                          pictures=args.pictures)
-    print()
-    print((args.out / "report.md").read_text())
-    for m, t in result["seconds_per_scene"].items():
-        print(f"  {m:7s} {t['simulate']:.2f} s to simulate, {t['score']:.2f} s to score a scene")
-    print(f"{result['seconds']:.0f} s; wrote {args.out / 'metrics.json'}, report.md and PNGs")
-    return 0
-
-
-def _add_carfollowing(sub: argparse._SubParsersAction) -> None:
-    p = sub.add_parser(
-        "carfollowing", help="KiGRAS vs IDM and Krauss (default, calibrated) on I-80 pairs",
-        description="Replay each leader, drive the follower: IDM and Krauss with SUMO's "
-                    "defaults and calibrated on the training pairs, and KiGRAS; spacing and "
-                    "speed RMSE and collisions on the validation pairs.")
-    p.add_argument("--data", type=Path, default=None,
-                   help="the pairs parquet (default: ../shared/data/ngsim/i80_carfollowing)")
-    p.add_argument("--model", type=Path, help="model file (default: the shipped one)")
-    p.add_argument("--rollouts", type=int, default=4, help="KiGRAS samples per pair")
-    p.add_argument("--no-kigras", action="store_true", help="rule-based models only")
-    p.add_argument("--out", required=True, type=Path)
-    p.set_defaults(run=_run_carfollowing)
-
-
-def _run_carfollowing(args: argparse.Namespace) -> int:
-    import json
-
-    from tqdm import tqdm
-
-    from kigras_sumo.atomic import atomic_write
-    from kigras_sumo.carfollowing import compare, report
-    from kigras_sumo.data.carfollowing import DEFAULT_PATH, read_pairs, split_pairs
-    from kigras_sumo.load import load_model
-    from kigras_sumo.plots import plot_gaps
-
-    train, val = split_pairs(read_pairs(args.data or DEFAULT_PATH))
-    model = None if args.no_kigras else load_model(args.model)
-    with tqdm(total=len(val) if model else 0, desc="kigras", unit="pair") as bar:
-        metrics, gaps = compare(model, train, val, args.rollouts, bar.update)
-    args.out.mkdir(parents=True, exist_ok=True)
-    with atomic_write(args.out / "metrics.json", "w") as f:
-        json.dump({"train_pairs": len(train), "val_pairs": len(val), "methods": metrics}, f,
-                  indent=2)
-    text = report(metrics)
-    with atomic_write(args.out / "report.md", "w") as f:
-        f.write(text)
-    show = list(range(min(4, len(val))))
-    plot_gaps({m: g[show] for m, g in gaps.items()}, [val[k].num_steps for k in show],
-              [val[k].pair_id for k in show], args.out / "gaps.png")
-    print("\n" + text + f"wrote {args.out}/metrics.json, report.md, gaps.png")
-    return 0
-
-
 def _add_run(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser("run", help="run a SUMO scenario with learned drivers",
                        description="Run SCENARIO.sumocfg under libsumo; KiGRAS drivers take "
@@ -380,8 +288,7 @@ def build_parser() -> argparse.ArgumentParser:
     _add_tokenize(sub)
     _add_record(sub)
     _add_train(sub)
-    _add_evaluate(sub)
-    _add_carfollowing(sub)
+    add_study_commands(sub)
     _add_run(sub)
     _add_demo(sub)
     return parser

@@ -112,3 +112,24 @@ def plot_gaps(gaps: dict[str, np.ndarray], lengths: list[int], ids: list[str], p
     axes[0, 0].legend(fontsize=7)
     fig.tight_layout()
     _save(plt, fig, path)
+
+
+def plot_distributions(hists: dict[str, dict[str, np.ndarray]],
+                       bins: dict[str, np.ndarray], path: Path) -> None:
+    """Per quantity, each driver's normalised histogram (``hists``: driver → name → counts
+    summed over seeds; ``bins``: the edges)."""
+    names = list(bins)
+    plt, fig, axes = _figure(nrows=1, ncols=len(names), figsize=(4.2 * len(names), 3.3))
+    for ax, name in zip(np.atleast_1d(axes), names, strict=True):
+        edges = bins[name]
+        centre = 0.5 * (edges[1:] + edges[:-1])
+        for driver, h in hists.items():
+            c = np.asarray(h[name], float)
+            if c.sum() > 0:
+                ax.step(centre, c / c.sum() / np.diff(edges), where="mid", label=driver)
+        ax.set_title(name.replace("_", " "), fontsize=10)
+        if name in ("acceleration", "jerk"):
+            ax.set_yscale("log")
+    np.atleast_1d(axes)[0].legend(fontsize=8)
+    fig.tight_layout()
+    _save(plt, fig, path)
