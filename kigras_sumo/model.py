@@ -136,6 +136,19 @@ class Block(nn.Module):
         x = x + self.drop(self.out(attn.transpose(1, 2).reshape(n, length, -1)))
         return x + self.drop(self.ff(self.norm2(x)))
 
+    def first_only(self, x: torch.Tensor, mask: torch.Tensor) -> torch.Tensor:
+        """The block's output (N, 1, d) at position 0 only — all the last fusion layer is
+        needed for (the step token): keys and values of every element, the query, the
+        projection and the feed-forward of one. Equal to ``forward(x, mask)[:, :1]``."""
+        n, length, d = x.shape
+        h = self.norm1(x)
+        w, b = self.qkv.weight, self.qkv.bias
+        q = F.linear(h[:, :1], w[:d], b[:d]).view(n, 1, self.heads, -1).transpose(1, 2)
+        kv = F.linear(h, w[d:], b[d:]).view(n, length, 2, self.heads, d // self.heads)
+        k, v = kv.permute(2, 0, 3, 1, 4).unbind(0)
+        attn = F.scaled_dot_product_attention(q, k, v, attn_mask=mask[:, None, None, :])
+        return self.finish(x[:, :1], attn)
+
     def forward(self, x: torch.Tensor, mask: torch.Tensor | None = None,
                 causal: bool = False) -> torch.Tensor:
         """x (N, L, d); mask (N, L) bool keys that may be attended to."""
@@ -205,9 +218,9 @@ class KigrasModel(nn.Module):
         x = torch.cat([step, agents, pieces], dim=1)
         ones = torch.ones_like(flat(b.agent_mask)[:, :1])
         mask = torch.cat([ones, flat(b.agent_mask), flat(b.map_mask)], dim=1)
-        for blk in self.fusion:
+        for blk in self.fusion[:-1]:
             x = blk(x, mask)
-        return x[:, 0].reshape(*bt, -1)
+        return self.fusion[-1].first_only(x, mask)[:, 0].reshape(*bt, -1)
 
     def decode(self, h: torch.Tensor, start: torch.Tensor | None = None) -> torch.Tensor:
         """Logits (B, T, A) from scene tokens (B, T, d); ``start`` (B,) is each sequence's

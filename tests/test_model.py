@@ -62,3 +62,13 @@ def test_kv_cache_equals_full_recompute(steps):
     for t in range(steps):
         got = cache.step(model, h[:, t], rows)
         assert torch.allclose(got, full[:, t], atol=1e-5), t
+
+
+def test_the_last_fusion_layer_computes_the_step_token_only_exactly():
+    torch.manual_seed(0)
+    blk = KigrasModel(ModelConfig()).fusion[-1]
+    x = torch.randn(5, 97, 64)
+    mask = torch.rand(5, 97) > 0.3
+    mask[:, 0] = True
+    torch.testing.assert_close(blk.first_only(x, mask), blk(x, mask)[:, :1], atol=1e-5,
+                               rtol=1e-5)
