@@ -227,6 +227,7 @@ def _add_run(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--gui", action="store_true", help="run sumo-gui (needs a display)")
     p.add_argument("--end", type=float, help="simulated seconds")
     p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--top-p", type=float, default=None, help="nucleus mass (default 0.95)")
     p.add_argument("--out", type=Path, default=Path("out/run_sumo"))
     p.set_defaults(run=_run_run)
 
@@ -247,14 +248,27 @@ def _run_run(args: argparse.Namespace) -> int:
             seed=args.seed)
     except ValueError as e:
         raise DataError("--takeover", str(e)) from None
+    from kigras_sumo.sampling import SamplingConfig
+
+    try:
+        sampling = SamplingConfig(top_p=args.top_p) if args.top_p else SamplingConfig()
+    except ValueError as e:
+        raise DataError("--top-p", str(e)) from None
     model = load_model(args.model)
     with tqdm(total=args.end, desc="simulate", unit="s") as bar:
-        s = run(args.config, args.out, model, takeover, args.end, args.gui, bar.update)
+        s = run(args.config, args.out, model, takeover, args.end, args.gui, bar.update,
+                sampling)
     print(f"\n{s['simulated_s']:.0f} s simulated in {s['wall_s']:.0f} s "
           f"({s['real_time_factor']:.1f}× real time); {s['vehicles_driven']} vehicles driven, "
           f"{s['decisions']} decisions ({s['decisions_per_s']:.0f}/s)")
-    print(f"collisions involving driven vehicles: {s['collisions_driven']} "
-          f"(all: {s['collisions_all']}); teleports {s['teleports']}; releases {s['releases']}")
+    per_km = s["collisions_driven_per_1000_km"]
+    print(f"collisions involving driven vehicles: {s['collisions_driven']} (SUMO's check; "
+          f"{per_km if per_km is None else round(per_km, 1)} per 1,000 driven km), box "
+          f"overlaps {s['overlaps_driven']}; all collisions {s['collisions_all']}; teleports "
+          f"{s['teleports']}")
+    done = s["route_completion"]
+    print(f"releases {s['releases']}; route completion "
+          f"{'n/a' if done is None else f'{100 * done:.0f} %'} of finished takeovers")
     print(f"wrote {args.out / 'summary.json'}")
     return 0
 
@@ -276,7 +290,8 @@ def _run_demo(args: argparse.Namespace) -> int:
     sc = scenarios.load(args.scenario)
     t = TakeoverConfig(**sc.takeover)
     ns = argparse.Namespace(config=sc.config, model=None, takeover=t.fraction, vtypes=None,
-                            ids=None, gui=False, end=args.end, seed=t.seed, out=args.out)
+                            ids=None, gui=False, end=args.end, seed=t.seed, out=args.out,
+                            top_p=None)
     return _run_run(ns)
 
 

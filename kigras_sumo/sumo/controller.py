@@ -343,11 +343,12 @@ def _on_grid(t: float) -> bool:
 
 
 def attach(sim, model=None, net: SumoNetwork | str | None = None,
-           **takeover) -> KigrasController:
+           sampling: SamplingConfig = SamplingConfig(), **takeover) -> KigrasController:
     """Attach learned drivers to a running libsumo / traci simulation.
 
     ``model``: a KigrasModel (default: the shipped one); ``net``: the SumoNetwork or its
-    .net.xml (default: the running simulation's); ``takeover``: TakeoverConfig fields.
+    .net.xml (default: the running simulation's); ``sampling``: how actions are drawn;
+    ``takeover``: TakeoverConfig fields.
     """
     from kigras_sumo.data.sumo_network import read_network
     from kigras_sumo.load import load_model
@@ -358,7 +359,7 @@ def attach(sim, model=None, net: SumoNetwork | str | None = None,
         net = sim.simulation.getOption("net-file")
     if not isinstance(net, SumoNetwork):
         net = read_network(net)
-    controller = KigrasController(sim, model, net, TakeoverConfig(**takeover))
+    controller = KigrasController(sim, model, net, TakeoverConfig(**takeover), sampling)
     listener = _listener(sim, controller)
     controller.listener_id = sim.addStepListener(listener)
     controller._listener = listener  # keep it alive: SUMO holds only a weak reference

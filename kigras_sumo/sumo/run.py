@@ -17,6 +17,7 @@ from pathlib import Path
 from kigras_sumo.atomic import atomic_write
 from kigras_sumo.constants import DT_LOG
 from kigras_sumo.data.sumo_network import read_network
+from kigras_sumo.sampling import SamplingConfig
 from kigras_sumo.sumo.controller import KigrasController, TakeoverConfig, _listener
 from kigras_sumo.sumo.record import network_of
 from kigras_sumo.sumo.stats import RunStats, trip_summary
@@ -34,7 +35,8 @@ def run_command(cfg: Path, out: Path, seed: int, end: float | None, gui: bool) -
 
 
 def run(cfg: Path, out: Path, model, takeover: TakeoverConfig, end: float | None = None,
-        gui: bool = False, progress: Callable[[float], None] | None = None) -> dict:
+        gui: bool = False, progress: Callable[[float], None] | None = None,
+        sampling: SamplingConfig = SamplingConfig()) -> dict:
     """Run the scenario to ``end`` (or its own end); returns (and writes) the summary."""
     import libsumo as sim
 
@@ -43,7 +45,7 @@ def run(cfg: Path, out: Path, model, takeover: TakeoverConfig, end: float | None
     if gui:
         import traci as sim  # noqa: F811 - sumo-gui needs traci
     sim.start(run_command(cfg, out, takeover.seed, end, gui))
-    ctl = KigrasController(sim, model, net, takeover)
+    ctl = KigrasController(sim, model, net, takeover, sampling)
     listener = _listener(sim, ctl)
     ctl.listener_id = sim.addStepListener(listener)
     stats = RunStats()
@@ -67,7 +69,7 @@ def run(cfg: Path, out: Path, model, takeover: TakeoverConfig, end: float | None
                "releases": dict(ctl.counters.releases), "controller_errors": ctl.counters.errors,
                **stats.summary(ctl.counters.releases),
                "trips": trip_summary(out / "tripinfo.xml", ctl.counters.ids),
-               "takeover": asdict(takeover)}
+               "takeover": asdict(takeover), "sampling": asdict(sampling)}
     with atomic_write(out / "summary.json", "w") as f:
         json.dump(summary, f, indent=2)
     return summary
