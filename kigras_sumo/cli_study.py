@@ -21,11 +21,14 @@ def _add_evaluate(sub: argparse._SubParsersAction) -> None:
                    help="scene sources: CommonRoad .xml, recorded .npz, .shf, or directories")
     p.add_argument("--model", type=Path, help="model file (default: the shipped one)")
     p.add_argument("--methods", default="kigras,cv,idm,log",
-                   help="any of kigras, cv (constant velocity), idm (lane-keeping IDM), log")
+                   help="any of kigras, cv (constant velocity), idm (lane-keeping IDM), log, "
+                        "sumo_krauss, sumo_idm, sumo_eidm, sumo_kigras (the window in SUMO)")
     p.add_argument("--rollouts", type=int, default=32)
     p.add_argument("--seed", type=int, default=0)
     p.add_argument("--top-p", type=float, default=None, help="nucleus mass (default 0.95)")
     p.add_argument("--pictures", type=int, default=3, help="scenes whose rollouts are drawn")
+    p.add_argument("--sumo-rollouts", type=int, default=8,
+                   help="seeded SUMO runs per window for the sumo_* methods")
     p.add_argument("--out", required=True, type=Path)
     p.set_defaults(run=_run_evaluate)
 
@@ -43,7 +46,7 @@ def _run_evaluate(args: argparse.Namespace) -> int:
     bad = set(methods) - set(METHODS)
     if bad:
         raise DataError("--methods", f"unknown methods {sorted(bad)}; choose from {METHODS}")
-    model = load_model(args.model) if "kigras" in methods else None
+    model = load_model(args.model) if {"kigras", "sumo_kigras"} & set(methods) else None
     files = find_sources(args.scenes)
     try:
         sampling = SamplingConfig(top_p=args.top_p) if args.top_p else SamplingConfig()
@@ -52,7 +55,7 @@ def _run_evaluate(args: argparse.Namespace) -> int:
         raise DataError("--rollouts/--top-p", str(e)) from None
     with tqdm(total=len(files), desc="evaluate", unit="scene") as bar:
         result = evaluate(files, methods, model, cfg, args.out, progress=bar.update,
-                          pictures=args.pictures)
+                          pictures=args.pictures, sumo_rollouts=args.sumo_rollouts)
     print()
     print((args.out / "report.md").read_text())
     for m, t in result["seconds_per_scene"].items():

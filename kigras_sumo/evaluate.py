@@ -1,8 +1,11 @@
 """``kigras-sumo evaluate``: score methods on logged scenes with the Sim Agents features.
 
 Methods: ``kigras`` (closed-loop rollouts of the model), ``cv`` (constant velocity and
-heading from the current state), ``idm`` (lane-keeping IDM, see :mod:`kigras_sumo.baselines`)
-and ``log`` (the log scored against itself: the ceiling).
+heading from the current state), ``idm`` (lane-keeping IDM, see :mod:`kigras_sumo.baselines`),
+``log`` (the log scored against itself: the ceiling), and, for NGSIM windows with a SUMO
+package, the window driven inside SUMO by ``sumo_krauss`` / ``sumo_idm`` / ``sumo_eidm``
+(SUMO's models, default parameters) or ``sumo_kigras`` (the KiGRAS controller), see
+:mod:`kigras_sumo.sumo.replay`.
 Per method and site, the per-scene scores are averaged; ``DIR/metrics.json`` holds them
 all and ``DIR/report.md`` the method × metric table.
 """
@@ -21,6 +24,7 @@ from kigras_sumo.atomic import atomic_write
 from kigras_sumo.baselines import lane_idm
 from kigras_sumo.constants import DT_LOG
 from kigras_sumo.data.tokenize import read_source
+from kigras_sumo.errors import DataError
 from kigras_sumo.kinematics import ctra_rollout
 from kigras_sumo.metrics.map_features import edge_segments
 from kigras_sumo.metrics.sim_agents import HIST, SceneScores, score_scene
@@ -29,7 +33,7 @@ from kigras_sumo.rollout import RolloutConfig, rollout
 from kigras_sumo.tokens import StaticMap
 from kigras_sumo.types import Scene
 
-METHODS = ("kigras", "cv", "idm", "log")
+METHODS = ("kigras", "cv", "idm", "log", "sumo_krauss", "sumo_idm", "sumo_eidm", "sumo_kigras")
 
 
 def _current_states(scene: Scene, driven: np.ndarray, c: int) -> np.ndarray:
@@ -54,10 +58,20 @@ def logged(scene: Scene, driven: np.ndarray, c: int, r: int) -> np.ndarray:
     return np.broadcast_to(s, (r,) + s.shape).copy()
 
 
-def simulate(scene: Scene, method: str, model, cfg: RolloutConfig
-             ) -> tuple[np.ndarray, np.ndarray]:
-    """One method's futures of the scene: states (R, D, F, 4) and the driven agents (D,)."""
+def simulate(scene: Scene, method: str, model, cfg: RolloutConfig, path: Path | None = None,
+             sumo_rollouts: int = 8) -> tuple[np.ndarray, np.ndarray]:
+    """One method's futures of the scene: states (R, D, F, 4) and the driven agents (D,).
+    ``sumo_*`` methods drive the window inside SUMO (its ``_I-1-1`` package beside the
+    recording at ``path``) in ``sumo_rollouts`` seeded runs."""
     c = cfg.current
+    if method.startswith("sumo_"):
+        from kigras_sumo.sumo.replay import package_of
+        from kigras_sumo.sumo.replay import sumo_rollouts as drive
+
+        package = package_of(path or scene.source)
+        if package is None:
+            raise DataError(path or scene.source, "no SUMO package (…_I-1-1) for this window")
+        return drive(scene, package, method, c, sumo_rollouts, model)
     if method == "kigras":
         res = rollout(model, scene, StaticMap.build(scene.roadmap), cfg)
         return res.states, res.agents
@@ -84,8 +98,8 @@ def _mean(rows: list[SceneScores]) -> dict:
 
 
 def evaluate(paths: Sequence[Path], methods: Sequence[str], model, cfg: RolloutConfig,
-             out: Path, progress: Callable[[int], None] | None = None, pictures: int = 3
-             ) -> dict:
+             out: Path, progress: Callable[[int], None] | None = None, pictures: int = 3,
+             sumo_rollouts: int = 8) -> dict:
     """Score ``methods`` on every scene (with ≥ 1 s of future); writes metrics.json,
     report.md, the rollouts of the first ``pictures`` scenes (of the first method other
     than the log) and the feature histograms."""
@@ -100,7 +114,7 @@ def evaluate(paths: Sequence[Path], methods: Sequence[str], model, cfg: RolloutC
             seg = edge_segments(scene.roadmap)
             for m in methods:
                 t0 = time.perf_counter()
-                states, driven = simulate(scene, m, model, cfg)
+                states, driven = simulate(scene, m, model, cfg, path, sumo_rollouts)
                 t1 = time.perf_counter()
                 scores = score_scene(scene, states, driven, cfg.current, seg)
                 timing.setdefault(m, []).append((t1 - t0, time.perf_counter() - t1))

@@ -110,8 +110,8 @@ def score_scene(scene: Scene, states: np.ndarray, driven: np.ndarray, current: i
     meta = sum(weights[k] * ok.get(k, 0.0) for k in weights)
     buckets = {b: sum(weights[k] * ok.get(k, 0.0) for k in ks) / sum(weights[k] for k in ks)
                for b, ks in BUCKETS.items()}
-    logged = tr.valid[driven, c:]
-    err = np.linalg.norm(states[..., :2] - tr.xy[driven, c:], axis=-1)  # (R, D, F)
+    logged = tr.valid[driven, c:] & np.isfinite(states[..., 0])  # (R, D, F)
+    err = np.linalg.norm(states[..., :2] - tr.xy[driven, c:], axis=-1)
     ade = np.where(logged, err, 0).sum(-1) / np.maximum(logged.sum(-1), 1)  # (R, D)
     return SceneScores(feats, meta, buckets, float(ade.min(0).mean()),
                        float(sim_ev["collision"].mean()), float(sim_ev["offroad"].mean()),
