@@ -74,7 +74,9 @@ def test_lane_idm_follows_the_lane_and_keeps_its_distance():
     rm = RoadMap.from_polylines(lines, [MapType.LANE_CENTRE] * 3, [0, 1, 2], ["a", "b", "c"])
     scene = Scene(tracks, rm, np.full((3, t), SignalState.NONE, np.int8), np.ones((2, 3), bool))
     s = lane_idm(scene, np.array([0]), 10, 1)[0, 0]  # only the follower is driven
-    np.testing.assert_allclose(s[1:, 1], 0.0, atol=1e-9)  # snapped onto the lane centre
+    np.testing.assert_allclose(s[0, 1], 0.3)  # starts where the agent is
+    np.testing.assert_allclose(s[20:, 1], 0.0, atol=1e-9)  # on the lane centre after 2 s
+    assert (np.diff(s[:21, 1]) <= 1e-12).all()  # joining it smoothly
     gap = xy[1, 10:, 0] - s[:, 0] - 4.5
     assert gap.min() > 2.0 and s[-1, 3] < 7.0  # slowed to the leader's speed, no crash
     assert idm_accel(np.array(10.0), np.array(15.0), np.array(np.inf), np.array(0.0)) > 0
