@@ -228,6 +228,7 @@ def _add_run(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--end", type=float, help="simulated seconds")
     p.add_argument("--seed", type=int, default=0)
     p.add_argument("--top-p", type=float, default=None, help="nucleus mass (default 0.95)")
+    p.add_argument("--no-fcd", action="store_true", help="skip fcd.xml (large for long runs)")
     p.add_argument("--out", type=Path, default=Path("out/run_sumo"))
     p.set_defaults(run=_run_run)
 
@@ -257,7 +258,7 @@ def _run_run(args: argparse.Namespace) -> int:
     model = load_model(args.model)
     with tqdm(total=args.end, desc="simulate", unit="s") as bar:
         s = run(args.config, args.out, model, takeover, args.end, args.gui, bar.update,
-                sampling)
+                sampling, not getattr(args, "no_fcd", False))
     print(f"\n{s['simulated_s']:.0f} s simulated in {s['wall_s']:.0f} s "
           f"({s['real_time_factor']:.1f}× real time); {s['vehicles_driven']} vehicles driven, "
           f"{s['decisions']} decisions ({s['decisions_per_s']:.0f}/s)")

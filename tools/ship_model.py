@@ -25,6 +25,11 @@ def _shard_rows(summary: dict) -> list[str]:
     return rows
 
 
+def _weights(tc: dict) -> str:
+    w = tc.get("site_weights") or {}
+    return ", ".join(f"{k} {v:g}" for k, v in sorted(w.items())) or "all 1"
+
+
 def card(work: Path) -> str:
     run = json.loads((work / "run" / "summary.json").read_text())
     ngsim = json.loads((work / "shards_ngsim" / "summary.json").read_text())
@@ -39,6 +44,8 @@ def card(work: Path) -> str:
         f"- Trained {run['steps']:,} optimiser steps ({run['epochs']} epoch ends) in "
         f"{run['seconds'] / 60:.0f} min on a 2-core CPU; batch {tc['batch_size']} windows of "
         f"≤ 9 s, AdamW, OneCycle peak lr {tc['lr']}, seed {tc['seed']}.",
+        f"- Site weights (repeats per epoch): {_weights(tc)}; {run.get('windows_per_epoch', 0):,}"
+        f" windows per epoch out of {run['train_windows']:,} distinct ones.",
         f"- Training samples (2 Hz steps): {run['train_samples']:,}; validation: "
         f"{run['val_samples']:,} (NGSIM held-out maps, see `kigras_sumo/data/split.py`).",
         "", "## Data", "",

@@ -26,17 +26,19 @@ COLLISIONS = ["--collision.action", "warn", "--collision.check-junctions", "true
               "--collision.mingap-factor", "0"]
 
 
-def run_command(cfg: Path, out: Path, seed: int, end: float | None, gui: bool) -> list[str]:
+def run_command(cfg: Path, out: Path, seed: int, end: float | None, gui: bool,
+                fcd: bool = True) -> list[str]:
     cmd = ["sumo-gui" if gui else "sumo", "-c", str(cfg), "--seed", str(seed),
            "--step-length", str(DT_LOG), "--no-step-log", "true", "--no-warnings", "true",
-           "--fcd-output", str(out / "fcd.xml"), "--fcd-output.acceleration", "true",
            "--tripinfo-output", str(out / "tripinfo.xml"), *COLLISIONS]
+    if fcd:
+        cmd += ["--fcd-output", str(out / "fcd.xml"), "--fcd-output.acceleration", "true"]
     return cmd + (["--end", str(end)] if end is not None else [])
 
 
 def run(cfg: Path, out: Path, model, takeover: TakeoverConfig, end: float | None = None,
         gui: bool = False, progress: Callable[[float], None] | None = None,
-        sampling: SamplingConfig = SamplingConfig()) -> dict:
+        sampling: SamplingConfig = SamplingConfig(), fcd: bool = True) -> dict:
     """Run the scenario to ``end`` (or its own end); returns (and writes) the summary."""
     import libsumo as sim
 
@@ -44,7 +46,7 @@ def run(cfg: Path, out: Path, model, takeover: TakeoverConfig, end: float | None
     net = read_network(network_of(cfg))
     if gui:
         import traci as sim  # noqa: F811 - sumo-gui needs traci
-    sim.start(run_command(cfg, out, takeover.seed, end, gui))
+    sim.start(run_command(cfg, out, takeover.seed, end, gui, fcd))
     ctl = KigrasController(sim, model, net, takeover, sampling)
     listener = _listener(sim, ctl)
     ctl.listener_id = sim.addStepListener(listener)
