@@ -257,7 +257,10 @@ def _run_run(args: argparse.Namespace) -> int:
         raise DataError("--top-p", str(e)) from None
     model = load_model(args.model)
     with tqdm(total=args.end, desc="simulate", unit="s") as bar:
-        s = run(args.config, args.out, model, takeover, args.end, args.gui, bar.update,
+        def advance(dt: float) -> None:  # never past the total (float sums overshoot)
+            bar.update(dt if bar.total is None else max(0.0, min(dt, bar.total - bar.n)))
+
+        s = run(args.config, args.out, model, takeover, args.end, args.gui, advance,
                 sampling, not getattr(args, "no_fcd", False))
     print(f"\n{s['simulated_s']:.0f} s simulated in {s['wall_s']:.0f} s "
           f"({s['real_time_factor']:.1f}× real time); {s['vehicles_driven']} vehicles driven, "

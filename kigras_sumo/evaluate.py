@@ -86,14 +86,21 @@ def evaluate_scene(scene: Scene, method: str, model, cfg: RolloutConfig) -> Scen
     return score_scene(scene, states, driven, cfg.current, edge_segments(scene.roadmap))
 
 
+def _nanmean(values: list[float]) -> float:
+    """Mean of the finite values (NaN when there are none, without a warning)."""
+    v = np.asarray(values, float)
+    v = v[np.isfinite(v)]
+    return float(v.mean()) if len(v) else float("nan")
+
+
 def _mean(rows: list[SceneScores]) -> dict:
     out = {"scenes": len(rows)}
     for k in ("meta", "min_ade", "collision_rate", "offroad_rate", "log_collision_rate",
               "log_offroad_rate"):
-        out[k] = float(np.nanmean([getattr(r, k) for r in rows]))
+        out[k] = _nanmean([getattr(r, k) for r in rows])
     for group in ("features", "buckets"):
         keys = getattr(rows[0], group)
-        out[group] = {k: float(np.nanmean([getattr(r, group)[k] for r in rows])) for k in keys}
+        out[group] = {k: _nanmean([getattr(r, group)[k] for r in rows]) for k in keys}
     return out
 
 

@@ -81,9 +81,10 @@ def plot_histograms(samples: dict[str, dict[str, tuple[np.ndarray, np.ndarray]]]
         lo, hi = ranges[name]
         bins = np.linspace(lo, hi, 41)
         log = next((v[name][1] for v in samples.values() if name in v), np.zeros(0))
-        ax.hist(np.clip(log, lo, hi), bins, density=True, color="#cccccc", label="log")
+        if len(log):
+            ax.hist(np.clip(log, lo, hi), bins, density=True, color="#cccccc", label="log")
         for method, feats_of in samples.items():
-            if method != "log" and name in feats_of:
+            if method != "log" and name in feats_of and len(feats_of[name][0]):
                 ax.hist(np.clip(feats_of[name][0], lo, hi), bins, density=True,
                         histtype="step", lw=1.4, label=method)
         ax.set_title(name.replace("_", " "), fontsize=10)
