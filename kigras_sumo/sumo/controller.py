@@ -111,6 +111,7 @@ class KigrasController:
         self._seen_all = False
         self._last_time = -math.inf
         self._static: dict = {}  # vehicle id → length, width, type (read once)
+        self._lane_width: dict[str, float] = {}
 
     # -- the step listener ------------------------------------------------------------
     def step(self, t: float = 0.0) -> bool:
@@ -278,7 +279,9 @@ class KigrasController:
         """How far (m) the vehicle's box reaches beyond the edge of the lane SUMO mapped it
         to (the nearest one: beyond it by more than a lane's width means off the road)."""
         lateral = abs(self.sim.vehicle.getLateralLanePosition(vid))
-        return lateral + 0.5 * width - 0.5 * self.sim.lane.getWidth(lane)
+        if lane not in self._lane_width:
+            self._lane_width[lane] = self.sim.lane.getWidth(lane)
+        return lateral + 0.5 * width - 0.5 * self._lane_width[lane]
 
     def release(self, vid: str, cause: str) -> None:
         """Hand ``vid`` back to SUMO (its route, speed and lane-change modes restored)."""

@@ -22,12 +22,11 @@ _VCLASS_TYPE = {"pedestrian": AgentType.PEDESTRIAN, "bicycle": AgentType.CYCLIST
 
 @dataclass(frozen=True)
 class LiveAgents:
-    """All vehicles then all persons now: ids (A,) str, their WorldState, lane ids (A,) str
-    ('' for persons and vehicles off any lane) and whether each is a person (A,) bool."""
+    """All vehicles then all persons now: ids (A,) str, their WorldState and whether each is
+    a person (A,) bool."""
 
     ids: np.ndarray
     world: WorldState
-    lane: np.ndarray
     person: np.ndarray
 
 
@@ -60,10 +59,9 @@ def read_agents(sim: ModuleType, static: dict | None = None) -> LiveAgents:
                                                    for p in zip(*parts, strict=True))
     yaw = sumo_angle_to_yaw(angle)
     centre = front_to_centre(xy, yaw, length)
-    lanes = [sim.vehicle.getLaneID(v) for v in vids] + [""] * len(pids)
     world = WorldState(centre, yaw, speed, length, width, agent_type,
                        np.ones(len(vids) + len(pids), bool))
-    return LiveAgents(np.array(vids + pids, dtype=str), world, np.array(lanes, dtype=str),
+    return LiveAgents(np.array(vids + pids, dtype=str), world,
                       np.array([False] * len(vids) + [True] * len(pids), dtype=bool))
 
 
