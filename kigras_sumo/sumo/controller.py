@@ -69,6 +69,7 @@ class _Driven:
     speed_mode: int
     lane_change_mode: int
     speed_factor: float
+    lanes: tuple | None = None  # (route index, lane rows of the rest of the route)
 
 
 @dataclass
@@ -240,7 +241,10 @@ class KigrasController:
         on_route = np.zeros((len(vids), len(self.net.roadmap.lane_ids)), bool)
         for k, v in enumerate(vids):
             car = self.driven[v]
-            on_route[k, lanes_of_route(self.net, list(car.route[car.route_index:]))] = True
+            if car.lanes is None or car.lanes[0] != car.route_index:  # changes per edge only
+                car.lanes = (car.route_index,
+                             lanes_of_route(self.net, list(car.route[car.route_index:])))
+            on_route[k, car.lanes[1]] = True
         ts = build_tokens(world, rows, self.static, read_signals(self.sim, self.net), on_route)
         slots = torch.tensor([self.driven[v].slot for v in vids])
         with torch.inference_mode():
