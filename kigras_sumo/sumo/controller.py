@@ -1,13 +1,16 @@
 """KigrasController: learned drivers take over selected vehicles of a running simulation.
 
-A step listener (libsumo or traci). Every SUMO step it reads the world once (all vehicles
-and persons, signal states), records the states of candidate vehicles on the decision
-grid (every DT_MODEL of simulated time), takes over a candidate once it has ``history_s``
-of history (its actions from the inverse kinematics warm the KV cache), decides for all
-driven vehicles in one batched forward at every decision time inside the step, integrates
+A step listener (libsumo or traci). At every decision instant (every DT_MODEL of simulated
+time) it reads the world once (all vehicles and persons as box centres, sizes read once
+per vehicle, signal states) — and only when someone is driven or waiting for takeover —
+records the states of candidate vehicles, takes over a candidate once it has ``history_s``
+of history (its last history interval's action, snapped to the vocabulary, is the first
+U-embedding; the KV cache starts empty, like a training window), decides for all driven
+vehicles in one batched forward at every decision instant inside the step, integrates
 CTRA over the step and moves each vehicle with ``moveToXY`` (front bumper, SUMO angle,
 keepRoute=2). While driven: speed mode 0, lane-change mode 0, the speed-factor cap lifted;
-all restored on release. The listener never raises into SUMO and always returns True.
+all restored on release. Release checks run every step. The listener never raises into
+SUMO; it returns True, or False to be dropped once its simulation is gone.
 """
 
 from __future__ import annotations
