@@ -113,7 +113,7 @@ def evaluate(paths: Sequence[Path], methods: Sequence[str], model, cfg: RolloutC
     start = time.perf_counter()
     per: dict[str, dict[str, list[SceneScores]]] = {m: {} for m in methods}
     shown = next((m for m in methods if m != "log"), None)
-    drawn, timing = 0, {}
+    drawn, timing, failures = 0, {}, []
     for path in paths:
         scene = read_source(path)
         too_short = scene.agents.num_steps <= cfg.current + 10
@@ -121,7 +121,11 @@ def evaluate(paths: Sequence[Path], methods: Sequence[str], model, cfg: RolloutC
             seg = edge_segments(scene.roadmap)
             for m in methods:
                 t0 = time.perf_counter()
-                states, driven = simulate(scene, m, model, cfg, path, sumo_rollouts)
+                try:
+                    states, driven = simulate(scene, m, model, cfg, path, sumo_rollouts)
+                except (RuntimeError, DataError) as e:  # one failed run skips one cell
+                    failures.append({"scene": str(path), "method": m, "error": str(e)})
+                    continue
                 t1 = time.perf_counter()
                 scores = score_scene(scene, states, driven, cfg.current, seg)
                 timing.setdefault(m, []).append((t1 - t0, time.perf_counter() - t1))
@@ -141,7 +145,7 @@ def evaluate(paths: Sequence[Path], methods: Sequence[str], model, cfg: RolloutC
               "seconds_per_scene": {m: {"simulate": float(np.mean([t[0] for t in v])),
                                         "score": float(np.mean([t[1] for t in v]))}
                                     for m, v in timing.items()},
-              "sampling": asdict(replace(cfg.sampling))}
+              "sampling": asdict(replace(cfg.sampling)), "failures": failures}
     out.mkdir(parents=True, exist_ok=True)
     with atomic_write(out / "metrics.json", "w") as f:
         json.dump(result, f, indent=2)

@@ -118,7 +118,7 @@ def test_run_command_writes_outputs_and_summary(tmp_path):
 def test_every_registered_scenario_runs_for_a_minute(sim):
     from kigras_sumo import scenarios
     from kigras_sumo.data.sumo_network import read_network
-    from kigras_sumo.sumo.controller import KigrasController, TakeoverConfig, _listener
+    from kigras_sumo.sumo.controller import KigrasController, TakeoverConfig, add_listener
     from kigras_sumo.sumo.record import network_of
 
     assert scenarios.names() == ["arterial", "freeway", "grid3x3", "intersection", "roundabout"]
@@ -128,7 +128,7 @@ def test_every_registered_scenario_runs_for_a_minute(sim):
         sim.start(sumo_command(sc.config, RecordConfig()))
         ctl = KigrasController(sim, model, read_network(network_of(sc.config)),
                                TakeoverConfig(**sc.takeover))
-        sim.addStepListener(_listener(sim, ctl))
+        add_listener(sim, ctl)
         for _ in range(600):
             sim.simulationStep()
         assert ctl.counters.errors == 0, name

@@ -59,7 +59,7 @@ def run_once(cfg: Path, net, model, driven: int | None, warmup: float, window: f
     """One libsumo run: warm up, attach (unless ``driven`` is None), time the window."""
     import libsumo as sim
 
-    from kigras_sumo.sumo.controller import KigrasController, TakeoverConfig, _listener
+    from kigras_sumo.sumo.controller import KigrasController, TakeoverConfig, add_listener
     from kigras_sumo.sumo.run import COLLISIONS
 
     sim.start(["sumo", "-c", str(cfg), "--seed", "0", *COLLISIONS])
@@ -70,8 +70,7 @@ def run_once(cfg: Path, net, model, driven: int | None, warmup: float, window: f
         if driven is not None:
             ctl = KigrasController(sim, model, net, TakeoverConfig(
                 fraction=1.0 if driven else 0.0, capacity=max(driven, 1)))
-            ctl._listener = _listener(sim, ctl)
-            ctl.listener_id = sim.addStepListener(ctl._listener)
+            add_listener(sim, ctl)
         for _ in range(50):  # takeover needs 1 s of history; not timed (plain SUMO too)
             sim.simulationStep()
         before = ctl.counters.decisions if ctl else 0

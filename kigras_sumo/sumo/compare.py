@@ -144,6 +144,7 @@ def ssm_summary(path: Path) -> dict:
 def compare(config: Path, drivers: list[str], seeds: int, end: float, out: Path,
             model: Path | None = None, workers: int = 1, progress=None) -> list[dict]:
     """Every (driver, seed) run, ``workers`` at a time; their summaries in run order."""
+    out = out.resolve()  # SUMO resolves relative output paths against the config's folder
     runs = [CompareRun(config, d, s, end, out / f"{d}_s{s}", model)
             for d in drivers for s in range(seeds)]
     results = []

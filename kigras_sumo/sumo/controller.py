@@ -89,7 +89,7 @@ class Counters:
 class KigrasController:
     """Drives the selected vehicles of ``sim`` (the libsumo or traci module) with ``model``.
 
-    Attach with :func:`attach` (or ``sim.addStepListener(controller)``); ``counters`` are
+    Attach with :func:`attach` (or :func:`add_listener`); ``counters`` are
     readable at any time; :meth:`detach` hands every vehicle back to SUMO.
     """
 
@@ -114,6 +114,8 @@ class KigrasController:
         self.live_time = -1.0  # … and when
         self._seen_all = False
         self._last_time = -math.inf
+        self._detached = False
+        self.dropped = False  # SUMO has let go of the listener
         self._static: dict = {}  # vehicle id → length, width, type (read once)
         self._lane_width: dict[str, float] = {}
 
@@ -122,11 +124,15 @@ class KigrasController:
         """Called by SUMO after every simulation step; never raises. Returns True, or False
         (SUMO then drops the listener) once the simulation it was attached to is gone:
         libsumo keeps step listeners across ``close()`` and ``start()``."""
+        if self._detached:
+            self.dropped = True
+            return False
         try:
             now = self.sim.simulation.getTime()
             if now < self._last_time - 1e-9:  # time ran backwards: a new simulation
                 self.driven.clear()
                 self.listener_id = None
+                self.dropped = True
                 return False
             self._last_time = now
             self._step()
@@ -341,9 +347,10 @@ class KigrasController:
         """Release every driven vehicle and stop listening."""
         for vid in list(self.driven):
             self.release(vid, "detach")
-        if self.listener_id is not None:
-            self.sim.removeStepListener(self.listener_id)
-            self.listener_id = None
+        # the listener answers False from now on and SUMO drops it at the next step:
+        # removeStepListener followed by close() and a new start() crashes libsumo 1.28
+        self._detached = True
+        self.listener_id = None
 
 
 def _on_grid(t: float) -> bool:
@@ -370,10 +377,22 @@ def attach(sim, model=None, net: SumoNetwork | str | None = None,
     if not isinstance(net, SumoNetwork):
         net = read_network(net)
     controller = KigrasController(sim, model, net, TakeoverConfig(**takeover), sampling)
+    add_listener(sim, controller)
+    return controller
+
+
+_ALIVE: list = []  # (listener, controller) pairs SUMO may still call
+
+
+def add_listener(sim, controller: KigrasController) -> None:
+    """Register the controller's step listener with SUMO and keep the listener object
+    alive until SUMO has dropped it: SUMO holds only a raw pointer, and libsumo keeps
+    listeners across close() and start() — a listener freed before its next call (say,
+    its controller went out of scope after the run) crashes the next simulation."""
+    _ALIVE[:] = [(lis, ctl) for lis, ctl in _ALIVE if not ctl.dropped]
     listener = _listener(sim, controller)
     controller.listener_id = sim.addStepListener(listener)
-    controller._listener = listener  # keep it alive: SUMO holds only a weak reference
-    return controller
+    _ALIVE.append((listener, controller))
 
 
 def _listener(sim, controller: KigrasController):

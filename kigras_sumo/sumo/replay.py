@@ -130,6 +130,39 @@ def _state(sim, vid: str, length: float) -> np.ndarray:
 
 def sumo_rollouts(scene: Scene, cfg: Path, method: str, current: int, rollouts: int,
                   model=None) -> tuple[np.ndarray, np.ndarray]:
-    """R runs with seeds 0 … R − 1: states (R, D, F, 4) and the driven agents (D,)."""
-    runs = [drive_window(scene, cfg, method, current, seed, model) for seed in range(rollouts)]
+    """R runs with seeds 0 … R − 1: states (R, D, F, 4) and the driven agents (D,).
+
+    Every run is a forked child process: libsumo holds one simulation per process, and a
+    second co-simulation run in the same process (the controller attached) fails inside
+    SUMO's step in 1.28 ("This is not a string vector-option", or a crash)."""
+    runs = [_in_child(drive_window, scene, cfg, method, current, seed, model)
+            for seed in range(rollouts)]
     return np.stack([r[0] for r in runs]), runs[0][1]
+
+
+def _child(conn, fn, args) -> None:
+    try:
+        conn.send(("ok", fn(*args)))
+    except Exception as e:  # noqa: BLE001 - handed to the parent
+        conn.send(("error", f"{type(e).__name__}: {e}"))
+    finally:
+        conn.close()
+
+
+def _in_child(fn, *args):
+    """fn(*args) in a forked process (the arguments are not pickled, the result is)."""
+    import multiprocessing as mp
+
+    ctx = mp.get_context("fork")
+    parent, child = ctx.Pipe(duplex=False)
+    proc = ctx.Process(target=_child, args=(child, fn, args))
+    proc.start()
+    child.close()
+    try:
+        status, value = parent.recv()
+    except EOFError:
+        status, value = "error", f"the SUMO process died (exit code {proc.exitcode})"
+    proc.join()
+    if status != "ok":
+        raise RuntimeError(f"SUMO run of {Path(args[1]).name} failed: {value}")
+    return value

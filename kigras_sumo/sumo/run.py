@@ -18,7 +18,7 @@ from kigras_sumo.atomic import atomic_write
 from kigras_sumo.constants import DT_LOG
 from kigras_sumo.data.sumo_network import read_network
 from kigras_sumo.sampling import SamplingConfig
-from kigras_sumo.sumo.controller import KigrasController, TakeoverConfig, _listener
+from kigras_sumo.sumo.controller import KigrasController, TakeoverConfig, add_listener
 from kigras_sumo.sumo.record import network_of
 from kigras_sumo.sumo.stats import RunStats, trip_summary
 
@@ -28,6 +28,7 @@ COLLISIONS = ["--collision.action", "warn", "--collision.check-junctions", "true
 
 def run_command(cfg: Path, out: Path, seed: int, end: float | None, gui: bool,
                 fcd: bool = True) -> list[str]:
+    out = out.resolve()  # SUMO may resolve relative output paths against the config's folder
     cmd = ["sumo-gui" if gui else "sumo", "-c", str(cfg), "--seed", str(seed),
            "--step-length", str(DT_LOG), "--no-step-log", "true", "--no-warnings", "true",
            "--tripinfo-output", str(out / "tripinfo.xml"), *COLLISIONS]
@@ -48,8 +49,7 @@ def run(cfg: Path, out: Path, model, takeover: TakeoverConfig, end: float | None
         import traci as sim  # noqa: F811 - sumo-gui needs traci
     sim.start(run_command(cfg, out, takeover.seed, end, gui, fcd))
     ctl = KigrasController(sim, model, net, takeover, sampling)
-    listener = _listener(sim, ctl)
-    ctl.listener_id = sim.addStepListener(listener)
+    add_listener(sim, ctl)
     stats = RunStats()
     start = time.perf_counter()
     try:
