@@ -199,8 +199,20 @@ class KigrasModel(nn.Module):
     def num_parameters(self) -> int:
         return sum(p.numel() for p in self.parameters())
 
+    INFERENCE_CHUNK = 256  # step tokens fused at once without grad: stays in the caches
+
     def encode(self, b: StepBatch) -> torch.Tensor:
-        """Scene tokens (B, T, d) of every step of the batch."""
+        """Scene tokens (B, T, d) of every step of the batch (without grad, in chunks of
+        INFERENCE_CHUNK sequences × steps: the same result, measured faster on a CPU)."""
+        n = b.prev.numel()
+        if torch.is_grad_enabled() or n <= self.INFERENCE_CHUNK or b.prev.shape[1] != 1:
+            return self._encode(b)
+        parts = [self._encode(StepBatch(**{k: v[lo:lo + self.INFERENCE_CHUNK]
+                                           for k, v in b.__dict__.items()}))
+                 for lo in range(0, n, self.INFERENCE_CHUNK)]
+        return torch.cat(parts)
+
+    def _encode(self, b: StepBatch) -> torch.Tensor:
         bt = b.prev.shape
         flat = lambda x: x.reshape(-1, *x.shape[2:])  # (B, T, …) → (B·T, …)  # noqa: E731
         agents = self.agent_encoder(flat(b.agent_vectors), flat(b.agent_mask)[..., None]

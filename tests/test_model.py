@@ -72,3 +72,14 @@ def test_the_last_fusion_layer_computes_the_step_token_only_exactly():
     mask[:, 0] = True
     torch.testing.assert_close(blk.first_only(x, mask), blk(x, mask)[:, :1], atol=1e-5,
                                rtol=1e-5)
+
+
+def test_chunked_inference_encoding_equals_one_pass():
+    torch.manual_seed(0)
+    model = KigrasModel(ModelConfig(d_model=16, heads=2, fusion_layers=2, temporal_layers=1))
+    model.INFERENCE_CHUNK = 3
+    b = random_batch(7, 1)
+    with torch.no_grad():
+        whole = model._encode(b)
+        chunked = model.encode(b)
+    torch.testing.assert_close(chunked, whole, atol=1e-6, rtol=1e-6)
