@@ -63,9 +63,15 @@ def card(work: Path) -> str:
         "python tools/ship_model.py out/default", "```", "",
         "## Limits", "",
         "- Trained on the CPU within a 90-minute budget: far from converged.",
-        "- The realism of its closed-loop rollouts is measured by `kigras-sumo evaluate` "
-        "(see the README); until the evaluation issue reports it, treat the model as a "
-        "baseline to improve, not a validated driver.", ""])
+        "- Closed loop (realism, SUMO, car-following) it is weak: see the measured figures "
+        "below and `docs/benchmarks.md`. Treat it as a baseline to improve, not a validated "
+        "driver.", ""] + _measured(work))
+
+
+def _measured(work: Path) -> list[str]:
+    """The hand-written 'Measured weaknesses' section kept beside the run, if any."""
+    notes = work / "MEASURED.md"
+    return [notes.read_text()] if notes.is_file() else []
 
 
 def main() -> int:
