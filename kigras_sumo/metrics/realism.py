@@ -86,9 +86,9 @@ def nearest_object_distance(xy: np.ndarray, yaw: np.ndarray, length: np.ndarray,
     their nearest other valid agent; xy (..., A, T, 2), yaw / valid (..., A, T), length /
     width (A,).
 
-    Exact, and cheap: the ``candidates`` nearest others by centre distance are measured; an
-    agent-step where a farther one could still be nearer (its centre distance minus both
-    half-diagonals below the best found) is measured against every other agent."""
+    Exact, and cheap: the ``candidates`` others with the smallest lower bound (centre
+    distance minus both half-diagonals) are measured; an agent-step where one left out
+    could still be nearer (its bound below the best found) is measured against all."""
     lead, (a, t) = xy.shape[:-3], xy.shape[-3:-1]
     rows = np.arange(a) if rows is None else np.asarray(rows, dtype=np.int64)
     xy, yaw, valid = xy.reshape(-1, a, t, 2), yaw.reshape(-1, a, t), valid.reshape(-1, a, t)
@@ -99,11 +99,13 @@ def nearest_object_distance(xy: np.ndarray, yaw: np.ndarray, length: np.ndarray,
     best = np.full(centre.shape[:-1], np.inf)
     if a > 1:
         k = min(candidates, a - 1)
-        cand = np.argpartition(centre, k - 1, axis=-1)[..., :k]  # (B, D, T, k)
+        half = 0.5 * np.hypot(length, width)
+        bound = centre - half  # (B, D, T, A): minus my half-diagonal, a lower bound
+        cand = np.argpartition(bound, k - 1, axis=-1)[..., :k]  # (B, D, T, k)
         near = np.take_along_axis(centre, cand, -1)
         best = _box_min(xy, yaw, length, width, rows, cand, near)
-        half = 0.5 * np.hypot(length, width)
-        redo = np.nonzero(near.max(-1) - half[rows][:, None] - half.max() < best)
+        kth = np.take_along_axis(bound, cand, -1).max(-1)
+        redo = np.nonzero(kth - half[rows][:, None] < best)  # another could be nearer
         if k < a - 1 and len(redo[0]):
             every = np.broadcast_to(np.arange(a), centre.shape)
             best[redo] = _box_min(xy, yaw, length, width, rows, every, centre, redo)
