@@ -21,6 +21,7 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 
+from kigras_sumo.baselines import B_MAX, IDMParams, idm_accel
 from kigras_sumo.data.carfollowing import FollowingPair
 
 SPEED_LIMIT = 29.06  # m/s: I-80's 65 mph, the desired speed of the default variants
@@ -38,11 +39,9 @@ class IDM:
     delta: float = 4.0
 
     def next_speed(self, v, gap, v_lead, dt: float, rng) -> np.ndarray:
-        s_star = self.s0 + np.maximum(0.0, v * self.headway + v * (v - v_lead)
-                                      / (2 * np.sqrt(self.a_max * self.b)))
-        a = self.a_max * (1 - (v / self.v0) ** self.delta
-                          - (s_star / np.maximum(gap, 0.1)) ** 2)
-        return np.maximum(v + np.maximum(a, -9.0) * dt, 0.0)
+        p = IDMParams(self.a_max, self.b, self.headway, self.s0, self.delta)
+        a = idm_accel(v, np.asarray(self.v0), gap, v - v_lead, p)  # the one IDM formula
+        return np.maximum(v + np.maximum(a, -B_MAX) * dt, 0.0)
 
 
 @dataclass(frozen=True)
