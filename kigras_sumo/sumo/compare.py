@@ -21,7 +21,7 @@ import numpy as np
 from kigras_sumo.constants import DT_LOG
 from kigras_sumo.parallel import process_pool
 from kigras_sumo.sumo.run import COLLISIONS
-from kigras_sumo.sumo.stats import trip_summary
+from kigras_sumo.sumo.stats import new_collisions, trip_summary
 
 DRIVERS = {"kigras": "Krauss", "krauss": "Krauss", "idm": "IDM", "eidm": "EIDM"}
 HIST_BINS = {"speed": np.linspace(0, 30, 61), "acceleration": np.linspace(-8, 8, 65),
@@ -95,9 +95,8 @@ def run_one(run: CompareRun) -> dict:
         k = 0
         while sim.simulation.getMinExpectedNumber() > 0 and sim.simulation.getTime() < run.end:
             sim.simulationStep()
-            now = {frozenset((c.collider, c.victim)) for c in sim.simulation.getCollisions()}
-            collisions += len(now - pairs)
-            pairs = now
+            new, pairs = new_collisions(sim, pairs)
+            collisions += len(new)
             samples.step(sim, k % 10 == 0)
             k += 1
         if ctl is not None:

@@ -38,6 +38,13 @@ def overlapping_pairs(world: WorldState, rows: np.ndarray) -> list[tuple[int, in
     return [(int(i), int(j)) for i, j in zip(a[d < 0], b[d < 0], strict=True)]
 
 
+def new_collisions(sim, overlapping: set) -> tuple[list[frozenset], set]:
+    """The colliding pairs SUMO lists now that were not overlapping at the last step, and
+    the pairs overlapping now (pass them back next step): a collision counts once."""
+    pairs = {frozenset((c.collider, c.victim)) for c in sim.simulation.getCollisions()}
+    return list(pairs - overlapping), pairs
+
+
 @dataclass
 class RunStats:
     """Running totals of a run, updated after every SUMO step by :meth:`update`."""
@@ -53,11 +60,9 @@ class RunStats:
 
     def update(self, sim, ctl) -> None:
         """Account the step SUMO just made (``ctl`` the KigrasController)."""
-        pairs = {frozenset((c.collider, c.victim)) for c in sim.simulation.getCollisions()}
-        for pair in pairs - self._sumo_pairs:
-            self.collisions_all += 1
-            self.collisions_driven += any(v in ctl.driven for v in pair)
-        self._sumo_pairs = pairs
+        new, self._sumo_pairs = new_collisions(sim, self._sumo_pairs)
+        self.collisions_all += len(new)
+        self.collisions_driven += sum(any(v in ctl.driven for v in pair) for pair in new)
         live = ctl.live  # fresh at decision instants (every 0.5 s): overlaps checked then
         if live is not None and ctl.driven and ctl.live_time == sim.simulation.getTime():
             index = {v: i for i, v in enumerate(live.ids)}
