@@ -80,12 +80,6 @@ def simulate(scene: Scene, method: str, model, cfg: RolloutConfig, path: Path | 
     return make(scene, driven, c, cfg.num_rollouts), driven
 
 
-def evaluate_scene(scene: Scene, method: str, model, cfg: RolloutConfig) -> SceneScores:
-    """One method's scores on one scene."""
-    states, driven = simulate(scene, method, model, cfg)
-    return score_scene(scene, states, driven, cfg.current, edge_segments(scene.roadmap))
-
-
 def _nanmean(values: list[float]) -> float:
     """Mean of the finite values (NaN when there are none, without a warning)."""
     v = np.asarray(values, float)
