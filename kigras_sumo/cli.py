@@ -6,7 +6,8 @@ import argparse
 import sys
 from pathlib import Path
 
-from kigras_sumo.cli_study import add_study_commands
+from kigras_sumo.cli_study import add_study_commands, sampling_config
+from kigras_sumo.constants import LOG_SMOOTHING_S
 from kigras_sumo.errors import DataError
 
 
@@ -74,6 +75,9 @@ def _add_tokenize(sub: argparse._SubParsersAction) -> None:
                    help="CommonRoad .xml files, recorded scene .npz files, or directories")
     p.add_argument("--out", required=True, type=Path, help="output directory")
     p.add_argument("--workers", type=int, default=None, help="processes (default: all CPUs)")
+    p.add_argument("--smooth", type=float, default=LOG_SMOOTHING_S, metavar="SECONDS",
+                   help="σ of the Gaussian smoothing of real logs before labelling "
+                        f"(default {LOG_SMOOTHING_S}; 0 = raw; simulator recordings never)")
     p.set_defaults(run=_run_tokenize)
 
 
@@ -82,11 +86,12 @@ def _run_tokenize(args: argparse.Namespace) -> int:
 
     from kigras_sumo.data.tokenize import find_sources, tokenize
     from kigras_sumo.parallel import default_workers
+    from kigras_sumo.smoothing import SmoothConfig
 
     files = find_sources(args.paths)
     with tqdm(total=len(files), desc="tokenize", unit="file") as bar:
         summary = tokenize(files, args.out, args.workers or default_workers(),
-                           progress=bar.update)
+                           progress=bar.update, smooth=SmoothConfig(args.smooth))
     print(f"\n{len(files)} sources ({summary['cached']} from cache) in {summary['seconds']:.1f} s")
     for group, t in sorted(summary["totals"].items()):
         print(f"  {group:14s} {t['sources']:4d} sources {t['agents']:6d} agents "
@@ -229,6 +234,10 @@ def _add_run(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--seed", type=int, default=0)
     p.add_argument("--top-p", type=float, default=None, help="nucleus mass (default 0.95)")
     p.add_argument("--no-fcd", action="store_true", help="skip fcd.xml (large for long runs)")
+    p.add_argument("--guard", action="store_true",
+                   help="cap each learned acceleration at Krauss's safe speed behind what is "
+                        "ahead (off by default: the model as it is; the summary counts how "
+                        "often it intervened)")
     p.add_argument("--out", type=Path, default=Path("out/run_sumo"))
     p.set_defaults(run=_run_run)
 
@@ -249,19 +258,17 @@ def _run_run(args: argparse.Namespace) -> int:
             seed=args.seed)
     except ValueError as e:
         raise DataError("--takeover", str(e)) from None
-    from kigras_sumo.sampling import SamplingConfig
+    from kigras_sumo.guard import GuardConfig
 
-    try:
-        sampling = SamplingConfig(top_p=args.top_p) if args.top_p else SamplingConfig()
-    except ValueError as e:
-        raise DataError("--top-p", str(e)) from None
+    sampling = sampling_config(args.top_p)
     model = load_model(args.model)
     with tqdm(total=args.end, desc="simulate", unit="s") as bar:
         def advance(dt: float) -> None:  # never past the total (float sums overshoot)
             bar.update(dt if bar.total is None else max(0.0, min(dt, bar.total - bar.n)))
 
         s = run(args.config, args.out, model, takeover, args.end, args.gui, advance,
-                sampling, not getattr(args, "no_fcd", False))
+                sampling, not getattr(args, "no_fcd", False),
+                GuardConfig() if getattr(args, "guard", False) else None)
     print(f"\n{s['simulated_s']:.0f} s simulated in {s['wall_s']:.0f} s "
           f"({s['real_time_factor']:.1f}× real time); {s['vehicles_driven']} vehicles driven, "
           f"{s['decisions']} decisions ({s['decisions_per_s']:.0f}/s)")
@@ -271,6 +278,8 @@ def _run_run(args: argparse.Namespace) -> int:
           f"overlaps {s['overlaps_driven']}; all collisions {s['collisions_all']}; teleports "
           f"{s['teleports']}")
     done = s["route_completion"]
+    if s["guard"]:
+        print(f"guard: intervened in {s['guarded_decisions']} of {s['decisions']} decisions")
     print(f"releases {s['releases']}; route completion "
           f"{'n/a' if done is None else f'{100 * done:.0f} %'} of finished takeovers")
     print(f"wrote {args.out / 'summary.json'}")

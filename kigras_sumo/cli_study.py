@@ -9,7 +9,18 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
+from kigras_sumo.constants import LOG_SMOOTHING_S
 from kigras_sumo.errors import DataError
+
+
+def sampling_config(top_p: float | None):
+    """The SamplingConfig of a ``--top-p`` option (None: the default nucleus)."""
+    from kigras_sumo.sampling import SamplingConfig
+
+    try:
+        return SamplingConfig(top_p=top_p) if top_p else SamplingConfig()
+    except ValueError as e:
+        raise DataError("--top-p", str(e)) from None
 
 
 def _add_evaluate(sub: argparse._SubParsersAction) -> None:
@@ -21,7 +32,8 @@ def _add_evaluate(sub: argparse._SubParsersAction) -> None:
                    help="scene sources: CommonRoad .xml, recorded .npz, .shf, or directories")
     p.add_argument("--model", type=Path, help="model file (default: the shipped one)")
     p.add_argument("--methods", default="kigras,cv,idm,log",
-                   help="any of kigras, cv (constant velocity), idm (lane-keeping IDM), log, "
+                   help="any of kigras, kigras_guard (with the safe-speed guard), cv (constant "
+                        "velocity), idm (lane-keeping IDM), log, "
                         "sumo_krauss, sumo_idm, sumo_eidm, sumo_kigras (the window in SUMO)")
     p.add_argument("--rollouts", type=int, default=32)
     p.add_argument("--seed", type=int, default=0)
@@ -29,6 +41,9 @@ def _add_evaluate(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--pictures", type=int, default=3, help="scenes whose rollouts are drawn")
     p.add_argument("--sumo-rollouts", type=int, default=8,
                    help="seeded SUMO runs per window for the sumo_* methods")
+    p.add_argument("--history-smoothing", type=float, default=LOG_SMOOTHING_S,
+                   metavar="SECONDS", help="σ of the smoothing of the 1 s history, as the "
+                   f"model's training logs were (default {LOG_SMOOTHING_S}; 0 = raw)")
     p.add_argument("--out", required=True, type=Path)
     p.set_defaults(run=_run_evaluate)
 
@@ -40,19 +55,19 @@ def _run_evaluate(args: argparse.Namespace) -> int:
     from kigras_sumo.evaluate import METHODS, evaluate
     from kigras_sumo.load import load_model
     from kigras_sumo.rollout import RolloutConfig
-    from kigras_sumo.sampling import SamplingConfig
-
     methods = [m.strip() for m in args.methods.split(",") if m.strip()]
     bad = set(methods) - set(METHODS)
     if bad:
         raise DataError("--methods", f"unknown methods {sorted(bad)}; choose from {METHODS}")
-    model = load_model(args.model) if {"kigras", "sumo_kigras"} & set(methods) else None
+    learned = {"kigras", "kigras_guard", "sumo_kigras"} & set(methods)
+    model = load_model(args.model) if learned else None
     files = find_sources(args.scenes)
+    sampling = sampling_config(args.top_p)
     try:
-        sampling = SamplingConfig(top_p=args.top_p) if args.top_p else SamplingConfig()
-        cfg = RolloutConfig(num_rollouts=args.rollouts, seed=args.seed, sampling=sampling)
+        cfg = RolloutConfig(num_rollouts=args.rollouts, seed=args.seed, sampling=sampling,
+                            history_smoothing_s=args.history_smoothing)
     except ValueError as e:
-        raise DataError("--rollouts/--top-p", str(e)) from None
+        raise DataError("--rollouts/--history-smoothing", str(e)) from None
     with tqdm(total=len(files), desc="evaluate", unit="scene") as bar:
         result = evaluate(files, methods, model, cfg, args.out, progress=bar.update,
                           pictures=args.pictures, sumo_rollouts=args.sumo_rollouts)

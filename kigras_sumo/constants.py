@@ -12,3 +12,9 @@ DT_MODEL: float = 0.5
 
 LOG_STEPS_PER_ACTION: int = round(DT_MODEL / DT_LOG)
 """Log steps covered by one action (5)."""
+
+LOG_SMOOTHING_S: float = 0.5
+"""σ (s) of the Gaussian smoothing of real logs before labelling (kigras_sumo.smoothing).
+On NGSIM (``python tools/measure_smoothing.py``) it cuts the mean change between
+consecutive 0.5 s action labels from 1.9 to 0.5 m/s² on US-101, 2.8 to 0.8 on Peachtree,
+1.2 to 0.5 on Lankershim, and moves positions by 0.09 m on average."""

@@ -1,6 +1,7 @@
 """``kigras-sumo evaluate``: score methods on logged scenes with the Sim Agents features.
 
-Methods: ``kigras`` (closed-loop rollouts of the model), ``cv`` (constant velocity and
+Methods: ``kigras`` (closed-loop rollouts of the model; ``kigras_guard`` with the
+safe-speed guard of :mod:`kigras_sumo.guard`), ``cv`` (constant velocity and
 heading from the current state), ``idm`` (lane-keeping IDM, see :mod:`kigras_sumo.baselines`),
 ``log`` (the log scored against itself: the ceiling), and, for NGSIM windows with a SUMO
 package, the window driven inside SUMO by ``sumo_krauss`` / ``sumo_idm`` / ``sumo_eidm``
@@ -25,6 +26,7 @@ from kigras_sumo.baselines import lane_idm
 from kigras_sumo.constants import DT_LOG
 from kigras_sumo.data.tokenize import read_source
 from kigras_sumo.errors import DataError
+from kigras_sumo.guard import GuardConfig
 from kigras_sumo.kinematics import ctra_rollout
 from kigras_sumo.metrics.map_features import edge_segments
 from kigras_sumo.metrics.sim_agents import HIST, SceneScores, score_scene
@@ -33,7 +35,8 @@ from kigras_sumo.rollout import RolloutConfig, rollout
 from kigras_sumo.tokens import StaticMap
 from kigras_sumo.types import Scene
 
-METHODS = ("kigras", "cv", "idm", "log", "sumo_krauss", "sumo_idm", "sumo_eidm", "sumo_kigras")
+METHODS = ("kigras", "kigras_guard", "cv", "idm", "log", "sumo_krauss", "sumo_idm", "sumo_eidm",
+           "sumo_kigras")
 
 
 def _current_states(scene: Scene, driven: np.ndarray, c: int) -> np.ndarray:
@@ -72,8 +75,9 @@ def simulate(scene: Scene, method: str, model, cfg: RolloutConfig, path: Path | 
         if package is None:
             raise DataError(path or scene.source, "no SUMO package (…_I-1-1) for this window")
         return drive(scene, package, method, c, sumo_rollouts, model)
-    if method == "kigras":
-        res = rollout(model, scene, StaticMap.build(scene.roadmap), cfg)
+    if method in ("kigras", "kigras_guard"):
+        guard = GuardConfig() if method == "kigras_guard" else None
+        res = rollout(model, scene, StaticMap.build(scene.roadmap), replace(cfg, guard=guard))
         return res.states, res.agents
     driven = np.nonzero(scene.agents.valid[:, c])[0]
     make = {"cv": constant_velocity, "idm": lane_idm, "log": logged}[method]

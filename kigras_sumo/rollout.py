@@ -17,12 +17,14 @@ import numpy as np
 import torch
 
 from kigras_sumo.actions import ActionVocab
-from kigras_sumo.constants import DT_LOG, LOG_STEPS_PER_ACTION
+from kigras_sumo.constants import DT_LOG, LOG_SMOOTHING_S, LOG_STEPS_PER_ACTION
+from kigras_sumo.guard import GuardConfig, guard_logits
 from kigras_sumo.inverse import ActionLabels, infer_actions
 from kigras_sumo.kinematics import ctra_step
 from kigras_sumo.kvcache import TemporalCache
 from kigras_sumo.model import KigrasModel, StepBatch
 from kigras_sumo.sampling import SamplingConfig, sample
+from kigras_sumo.smoothing import smooth_tracks
 from kigras_sumo.tokens import StaticMap, TokenSet, WorldState, build_tokens, replayed_world
 from kigras_sumo.types import AgentTracks, Scene
 
@@ -35,10 +37,14 @@ class RolloutConfig:
     current: int = 10
     sampling: SamplingConfig = SamplingConfig()
     seed: int = 0
+    history_smoothing_s: float = LOG_SMOOTHING_S  # as the training logs were (0 = raw)
+    guard: GuardConfig | None = None  # the optional safe-speed ceiling (kigras_sumo.guard)
 
     def __post_init__(self) -> None:
         if self.num_rollouts < 1 or self.current < 0 or self.current % LOG_STEPS_PER_ACTION:
             raise ValueError("RolloutConfig: num_rollouts ≥ 1, current a multiple of 5 log steps")
+        if not self.history_smoothing_s >= 0:
+            raise ValueError("RolloutConfig: history_smoothing_s must be ≥ 0")
 
 
 @dataclass(frozen=True)
@@ -65,15 +71,16 @@ def token_batch(ts: TokenSet, prev: torch.Tensor) -> StepBatch:
         prev=prev[:, None], step_mask=torch.ones(len(prev), 1, dtype=torch.bool))
 
 
-def _history(tracks: AgentTracks, current: int) -> ActionLabels:
-    """Inverse kinematics of the history only (steps ≤ current)."""
+def _history(tracks: AgentTracks, current: int, smoothing_s: float) -> ActionLabels:
+    """Inverse kinematics of the history only (steps ≤ current), smoothed as the training
+    logs were: the future is cut first, so the smoother never sees it."""
     cut = tracks.valid.copy()
     cut[:, current + 1:] = False
     xy = np.where(cut[..., None], tracks.xy, np.nan)
     yaw = np.where(cut, tracks.yaw, np.nan)
     hist = AgentTracks(tracks.agent_id, xy, yaw, tracks.speed, tracks.length, tracks.width,
                        tracks.agent_type, cut, tracks.dt, tracks.t_start)
-    return infer_actions(hist)
+    return infer_actions(smooth_tracks(hist, smoothing_s))
 
 
 def _tokens(worlds: list[WorldState], driven: np.ndarray, static: StaticMap, scene: Scene,
@@ -116,7 +123,7 @@ def rollout(model: KigrasModel, scene: Scene, static: StaticMap,
     valid_now = np.nonzero(tr.valid[:, c])[0]
     driven = valid_now if driven is None else np.intersect1d(valid_now, driven)
     d = len(driven)
-    hist = _history(tr, c)
+    hist = _history(tr, c, cfg.history_smoothing_s)
     cache = TemporalCache(model, capacity=r * d)
     prev = torch.full((r * d,), model.cfg.start_token, dtype=torch.long)
     _warm(model, cache, prev, scene, static, hist, driven, r, c)
@@ -130,8 +137,11 @@ def rollout(model: KigrasModel, scene: Scene, static: StaticMap,
     for t in range(c, tr.num_steps - 1, LOG_STEPS_PER_ACTION):
         base = WorldState.from_tracks(tr, t)
         worlds = [base.with_states(driven, state[i * d:(i + 1) * d]) for i in range(r)]
-        h = model.encode(token_batch(_tokens(worlds, driven, static, scene, t), prev))[:, 0]
-        prev = sample(cache.step(model, h, rows), cfg.sampling, gen)
+        ts = _tokens(worlds, driven, static, scene, t)
+        logits = cache.step(model, model.encode(token_batch(ts, prev))[:, 0], rows)
+        if cfg.guard is not None:
+            logits, _ = guard_logits(logits, ts, cfg.guard, vocab)
+        prev = sample(logits, cfg.sampling, gen)
         tokens.append(prev.numpy())
         u = vocab.decode(prev.numpy())
         for s in range(min(LOG_STEPS_PER_ACTION, tr.num_steps - 1 - t)):

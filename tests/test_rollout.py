@@ -16,7 +16,8 @@ def test_rollouts_are_ctra_of_their_tokens_seeded_and_start_at_the_log():
     scene, _ = _scene(num_agents=4, num_tokens=6)
     model = KigrasModel(TINY).eval()
     static = StaticMap.build(scene.roadmap)
-    cfg = RolloutConfig(num_rollouts=3, current=10, seed=5)
+    # these CTRA tracks are exact (no noise to smooth): the history is used as logged
+    cfg = RolloutConfig(num_rollouts=3, current=10, seed=5, history_smoothing_s=0.0)
     a = rollout(model, scene, static, cfg)
     b = rollout(model, scene, static, cfg)
     np.testing.assert_array_equal(a.tokens, b.tokens)
@@ -29,5 +30,25 @@ def test_rollouts_are_ctra_of_their_tokens_seeded_and_start_at_the_log():
     again = ctra_rollout(a.states[:, :, 0], vocab.decode(a.tokens), 0.5, substeps=5)
     n = min(again.shape[2], f)
     np.testing.assert_allclose(again[:, :, :n], a.states[:, :, :n], atol=1e-9)
-    other = rollout(model, scene, static, RolloutConfig(num_rollouts=3, current=10, seed=6))
+    other = rollout(model, scene, static, RolloutConfig(num_rollouts=3, current=10, seed=6,
+                                                        history_smoothing_s=0.0))
     assert not np.array_equal(other.tokens, a.tokens)
+
+
+def test_the_smoothed_history_never_sees_the_future():
+    from dataclasses import replace
+
+    torch.manual_seed(0)
+    scene, _ = _scene(num_agents=4, num_tokens=6)
+    model = KigrasModel(TINY).eval()
+    static = StaticMap.build(scene.roadmap)
+    cfg = RolloutConfig(num_rollouts=2, current=10, seed=1, history_smoothing_s=0.5)
+    a = rollout(model, scene, static, cfg)
+    tr = scene.agents
+    xy = tr.xy.copy()
+    xy[:, 11:] += 7.0  # a different future
+    b = rollout(model, replace(scene, agents=replace(tr, xy=xy)), static, cfg)
+    assert set(a.agents) == set(range(tr.num_agents))  # everyone driven: the log is unused
+    np.testing.assert_array_equal(a.tokens, b.tokens)
+    np.testing.assert_array_equal(a.states, b.states)
+    assert np.abs(a.states[:, :, 0, :2] - tr.xy[a.agents, 10]).max() > 1e-3  # it did smooth

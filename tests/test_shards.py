@@ -70,16 +70,21 @@ def test_tokenize_command_writes_and_reuses_shards(tmp_path, capsys):
     write_commonroad(d / "USA_Fix-1_1_T-1.xml", vehicles)
     (d / "USA_Fix-1_2_T-1.xml").write_text("<commonRoad><broken")
     out = tmp_path / "shards"
-    assert main(["tokenize", str(d), "--out", str(out), "--workers", "1"]) == 0
+    raw = ["--smooth", "0"]  # the CTRA tracks are exact: labels recover the truth unsmoothed
+    assert main(["tokenize", str(d), "--out", str(out), "--workers", "1", *raw]) == 0
     shard = Shard.load(out / "train" / "USA_Fix-1_1_T-1.npz")
     np.testing.assert_array_equal(shard.label.reshape(3, 4), truth)
     summary = json.loads((out / "summary.json").read_text())
     assert summary["totals"]["split:train"]["steps"] == 12
     assert len(summary["errors"]) == 1 and "USA_Fix-1_2_T-1.xml" in summary["errors"][0]["error"]
     assert not (out / "train" / "USA_Fix-1_2_T-1.npz").exists()
-    assert main(["tokenize", str(d), "--out", str(out), "--workers", "1"]) == 0
+    assert main(["tokenize", str(d), "--out", str(out), "--workers", "1", *raw]) == 0
     assert json.loads((out / "summary.json").read_text())["cached"] == 1
     assert "1 from cache" in capsys.readouterr().out
+    assert main(["tokenize", str(d), "--out", str(out), "--workers", "1"]) == 0  # smoothed
+    summary = json.loads((out / "summary.json").read_text())
+    assert summary["cached"] == 0 and summary["smooth_config"]["sigma_s"] == 0.5
+    assert summary["sources"][0]["smooth_shift_mean_m"] > 0
 
 
 def test_truncated_shard_is_a_clear_error(tmp_path):

@@ -28,29 +28,32 @@ from kigras_sumo.data.split import DROP, split_of
 from kigras_sumo.errors import DataError
 from kigras_sumo.inverse import InverseConfig
 from kigras_sumo.parallel import process_pool, shared
+from kigras_sumo.smoothing import SmoothConfig, smooth_scene
 from kigras_sumo.tokens import TokenConfig
 from kigras_sumo.types import Scene
 
 
 def _tokenize_one(path: Path) -> dict:
     """Build (or reuse) the shard of one source; returns its stats (never raises)."""
-    out_dir, inverse, config = shared()
+    out_dir, inverse, config, smooth = shared()
     split = split_of(path.name)
     if split == DROP:
         return {"source": path.name, "split": DROP}
     out = out_dir / split / f"{path.stem}.npz"
-    key = shard_key(path, inverse, config)
+    sigma = smooth.sigma_s if smooth.applies_to(path) else 0.0
+    key = shard_key(path, inverse, config, SmoothConfig(sigma))
     meta = read_meta(out) if out.exists() else None
     if meta is not None and meta.get("key") == key:
         return {**meta["stats"], "cached": True}
     try:
-        scene = read_source(path)
+        scene, shift = smooth_scene(read_source(path), sigma)
         shard, labels = shard_from_scene(scene, split, ActionVocab(), inverse, config)
     except DataError as e:
         return {"source": path.name, "split": split, "error": str(e)}
     stats = {"source": path.name, "site": scene.site, "split": split,
              "agents": len(shard.seq_agent), "steps": shard.num_samples,
-             "skipped_tracks": int(labels.skipped.sum()), **error_summary(labels)}
+             "skipped_tracks": int(labels.skipped.sum()), **error_summary(labels),
+             "smooth_sigma_s": sigma, "smooth_shift_mean_m": shift}
     shard.save(out, key, stats)
     return {**stats, "cached": False}
 
@@ -93,12 +96,14 @@ def _totals(rows: list[dict]) -> dict:
 
 def tokenize(files: Sequence[Path], out_dir: Path, workers: int = 1,
              inverse: InverseConfig = InverseConfig(), config: TokenConfig = TokenConfig(),
-             progress: Callable[[int], None] | None = None) -> dict:
-    """Tokenize sources (CommonRoad XML, recorded scenes) into ``out_dir``; returns (and
-    writes) the summary."""
+             progress: Callable[[int], None] | None = None,
+             smooth: SmoothConfig = SmoothConfig()) -> dict:
+    """Tokenize sources (CommonRoad XML, recorded scenes, SMARTS) into ``out_dir``, real
+    logs smoothed first (see :mod:`kigras_sumo.smoothing`); returns (and writes) the
+    summary."""
     start = time.perf_counter()
     rows = []
-    with process_pool(min(workers, len(files)), (out_dir, inverse, config)) as pool:
+    with process_pool(min(workers, len(files)), (out_dir, inverse, config, smooth)) as pool:
         for row in pool.map(_tokenize_one, files):
             rows.append(row)
             if progress is not None:
@@ -107,7 +112,8 @@ def tokenize(files: Sequence[Path], out_dir: Path, workers: int = 1,
                "errors": [r for r in rows if "error" in r],
                "cached": sum(bool(r.get("cached")) for r in rows),
                "seconds": time.perf_counter() - start,
-               "inverse_config": asdict(inverse), "token_config": asdict(config)}
+               "inverse_config": asdict(inverse), "token_config": asdict(config),
+               "smooth_config": asdict(smooth)}
     with atomic_write(out_dir / "summary.json", "w") as f:
         json.dump(summary, f, indent=2)
         f.write("\n")

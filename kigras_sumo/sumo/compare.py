@@ -23,7 +23,8 @@ from kigras_sumo.parallel import process_pool
 from kigras_sumo.sumo.run import COLLISIONS
 from kigras_sumo.sumo.stats import new_collisions, trip_summary
 
-DRIVERS = {"kigras": "Krauss", "krauss": "Krauss", "idm": "IDM", "eidm": "EIDM"}
+DRIVERS = {"kigras": "Krauss", "kigras_guard": "Krauss", "krauss": "Krauss", "idm": "IDM",
+           "eidm": "EIDM"}  # driver → SUMO's model for the vehicles it does not drive
 HIST_BINS = {"speed": np.linspace(0, 30, 61), "acceleration": np.linspace(-8, 8, 65),
              "jerk": np.linspace(-20, 20, 81), "time_headway": np.linspace(0, 6, 61)}
 
@@ -87,11 +88,13 @@ def run_one(run: CompareRun) -> dict:
     samples, ctl, collisions, pairs = _Samples(), None, 0, set()
     try:
         sim.start(sumo_args(run))
-        if run.driver == "kigras":
+        if run.driver.startswith("kigras"):
+            from kigras_sumo.guard import GuardConfig
             from kigras_sumo.load import load_model
             from kigras_sumo.sumo.controller import attach
 
-            ctl = attach(sim, load_model(run.model), fraction=1.0, seed=run.seed)
+            guard = GuardConfig() if run.driver == "kigras_guard" else None
+            ctl = attach(sim, load_model(run.model), fraction=1.0, seed=run.seed, guard=guard)
         k = 0
         while sim.simulation.getMinExpectedNumber() > 0 and sim.simulation.getTime() < run.end:
             sim.simulationStep()
@@ -113,6 +116,7 @@ def run_one(run: CompareRun) -> dict:
             "ssm": ssm_summary(run.out / "ssm.xml"),
             "kigras": None if ctl is None else {"driven": ctl.counters.driven,
                                                 "decisions": ctl.counters.decisions,
+                                                "guarded": ctl.counters.guarded,
                                                 "releases": dict(ctl.counters.releases)},
             "histograms": {k: v.tolist() for k, v in samples.counts.items()}}
 

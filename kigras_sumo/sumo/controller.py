@@ -27,6 +27,7 @@ from kigras_sumo.actions import ActionVocab
 from kigras_sumo.constants import DT_MODEL
 from kigras_sumo.data.sumo_network import SumoNetwork
 from kigras_sumo.geometry import centre_to_front, yaw_to_sumo_angle
+from kigras_sumo.guard import GuardConfig, guard_logits
 from kigras_sumo.kinematics import ctra_step
 from kigras_sumo.kvcache import TemporalCache
 from kigras_sumo.rollout import token_batch
@@ -83,6 +84,7 @@ class Counters:
     decisions: int = 0
     releases: Counter = field(default_factory=Counter)
     errors: int = 0
+    guarded: int = 0  # decisions where the guard removed ≥ 1 % of the model's probability
     ids: set = field(default_factory=set)
 
 
@@ -94,9 +96,10 @@ class KigrasController:
     """
 
     def __init__(self, sim, model, net: SumoNetwork, takeover: TakeoverConfig = TakeoverConfig(),
-                 sampling: SamplingConfig = SamplingConfig()) -> None:
+                 sampling: SamplingConfig = SamplingConfig(), guard: GuardConfig | None = None
+                 ) -> None:
         self.sim, self.model, self.net = sim, model, net
-        self.takeover, self.sampling = takeover, sampling
+        self.takeover, self.sampling, self.guard = takeover, sampling, guard
         self.static = StaticMap.build(net.roadmap)
         self.cache = TemporalCache(model, takeover.capacity)
         self.prev = torch.full((takeover.capacity,), model.cfg.start_token, dtype=torch.long)
@@ -258,7 +261,11 @@ class KigrasController:
         slots = torch.tensor([self.driven[v].slot for v in vids])
         with torch.inference_mode():
             h = self.model.encode(token_batch(ts, self.prev[slots]))[:, 0]
-            act = sample(self.cache.step(self.model, h, slots), self.sampling, self._gen)
+            logits = self.cache.step(self.model, h, slots)
+            if self.guard is not None:
+                logits, removed = guard_logits(logits, ts, self.guard, self.vocab)
+                self.counters.guarded += int((removed >= 0.01).sum())
+            act = sample(logits, self.sampling, self._gen)
         self.prev[slots] = act
         u = self.vocab.decode(act.numpy())
         for k, v in enumerate(vids):
@@ -360,11 +367,13 @@ def _on_grid(t: float) -> bool:
 
 
 def attach(sim, model=None, net: SumoNetwork | str | None = None,
-           sampling: SamplingConfig = SamplingConfig(), **takeover) -> KigrasController:
+           sampling: SamplingConfig = SamplingConfig(), guard: GuardConfig | None = None,
+           **takeover) -> KigrasController:
     """Attach learned drivers to a running libsumo / traci simulation.
 
     ``model``: a KigrasModel (default: the shipped one); ``net``: the SumoNetwork or its
     .net.xml (default: the running simulation's); ``sampling``: how actions are drawn;
+    ``guard``: the optional safe-speed ceiling (:mod:`kigras_sumo.guard`; off by default);
     ``takeover``: TakeoverConfig fields.
     """
     from kigras_sumo.data.sumo_network import read_network
@@ -376,7 +385,7 @@ def attach(sim, model=None, net: SumoNetwork | str | None = None,
         net = sim.simulation.getOption("net-file")
     if not isinstance(net, SumoNetwork):
         net = read_network(net)
-    controller = KigrasController(sim, model, net, TakeoverConfig(**takeover), sampling)
+    controller = KigrasController(sim, model, net, TakeoverConfig(**takeover), sampling, guard)
     add_listener(sim, controller)
     return controller
 

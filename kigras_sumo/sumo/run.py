@@ -17,6 +17,7 @@ from pathlib import Path
 from kigras_sumo.atomic import atomic_write
 from kigras_sumo.constants import DT_LOG
 from kigras_sumo.data.sumo_network import read_network
+from kigras_sumo.guard import GuardConfig
 from kigras_sumo.sampling import SamplingConfig
 from kigras_sumo.sumo.controller import KigrasController, TakeoverConfig, add_listener
 from kigras_sumo.sumo.record import network_of
@@ -39,7 +40,8 @@ def run_command(cfg: Path, out: Path, seed: int, end: float | None, gui: bool,
 
 def run(cfg: Path, out: Path, model, takeover: TakeoverConfig, end: float | None = None,
         gui: bool = False, progress: Callable[[float], None] | None = None,
-        sampling: SamplingConfig = SamplingConfig(), fcd: bool = True) -> dict:
+        sampling: SamplingConfig = SamplingConfig(), fcd: bool = True,
+        guard: GuardConfig | None = None) -> dict:
     """Run the scenario to ``end`` (or its own end); returns (and writes) the summary."""
     import libsumo as sim
 
@@ -48,7 +50,7 @@ def run(cfg: Path, out: Path, model, takeover: TakeoverConfig, end: float | None
     if gui:
         import traci as sim  # noqa: F811 - sumo-gui needs traci
     sim.start(run_command(cfg, out, takeover.seed, end, gui, fcd))
-    ctl = KigrasController(sim, model, net, takeover, sampling)
+    ctl = KigrasController(sim, model, net, takeover, sampling, guard)
     add_listener(sim, ctl)
     stats = RunStats()
     start = time.perf_counter()
@@ -71,6 +73,7 @@ def run(cfg: Path, out: Path, model, takeover: TakeoverConfig, end: float | None
                "releases": dict(ctl.counters.releases), "controller_errors": ctl.counters.errors,
                **stats.summary(ctl.counters.releases),
                "trips": trip_summary(out / "tripinfo.xml", ctl.counters.ids),
+               "guard": asdict(guard) if guard else None, "guarded_decisions": ctl.counters.guarded,
                "takeover": asdict(takeover), "sampling": asdict(sampling)}
     with atomic_write(out / "summary.json", "w") as f:
         json.dump(summary, f, indent=2)

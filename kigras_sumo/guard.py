@@ -1,0 +1,89 @@
+"""An optional safety guard: Krauss's safe speed as a ceiling on the learned acceleration.
+
+The learned model proposes, the guard disposes: before sampling, every action whose
+acceleration would take the vehicle above the speed from which it can still stop behind
+what is ahead of it (SUMO's Krauss safe speed,
+``v_safe = −b·τ + √((b·τ)² + v_lead² + 2·b·(gap − min_gap))``) is removed; when nothing
+is left, the strongest braking remains. Lateral choices are untouched.
+
+"What is ahead" is read from the very token set the model sees (its frame, its agents):
+the nearest box, vehicle or pedestrian, whose extent in the target's frame overlaps the
+target's lane corridor (its half-width plus a margin) in front of it; that box's speed
+along the target's heading is the leader speed (0 if it comes towards the target).
+Boxes are taken by their axis-aligned extent in the target's frame, so a car crossing at
+a junction counts as an obstacle — conservative, as a yielding driver is.
+
+The guard is off by default (realism studies measure the model as it is); ``kigras-sumo
+run --guard`` turns it on, and the summary says how often it had to intervene.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+import torch
+
+from kigras_sumo.actions import ActionVocab
+from kigras_sumo.constants import DT_MODEL
+from kigras_sumo.tokens import TokenSet
+
+
+@dataclass(frozen=True)
+class GuardConfig:
+    """decel: braking both follower and leader can apply, m/s² (SUMO's default 4.5);
+    reaction_s: the follower's reaction time, s (one decision); min_gap: the standstill
+    gap kept, m; corridor_m: lateral margin beyond both half-widths, m."""
+
+    decel: float = 4.5
+    reaction_s: float = DT_MODEL
+    min_gap: float = 1.0
+    corridor_m: float = 0.3
+
+    def __post_init__(self) -> None:
+        if not (self.decel > 0 and self.reaction_s > 0 and self.min_gap >= 0
+                and self.corridor_m >= 0):
+            raise ValueError("GuardConfig: decel, reaction_s > 0; min_gap, corridor_m ≥ 0")
+
+
+def leader_ahead(ts: TokenSet, corridor_m: float) -> tuple[np.ndarray, np.ndarray]:
+    """For each of the B targets: the gap (m) from its front to the nearest box ahead in
+    its corridor (inf if none; 0 if one already overlaps it) and that box's speed along
+    the target's heading (m/s, ≥ 0). Both (B,) float64."""
+    ego = ts.agent_vectors[:, 0, :, :2]  # (B, 4, 2) corners, axis-aligned in its frame
+    half_len = np.abs(ego[..., 0]).max(-1)
+    half_wid = np.abs(ego[..., 1]).max(-1) + corridor_m
+    corners = ts.agent_vectors[:, 1:, :, :2].astype(np.float64)  # (B, K, 4, 2)
+    x_lo, x_hi = corners[..., 0].min(-1), corners[..., 0].max(-1)
+    y_lo, y_hi = corners[..., 1].min(-1), corners[..., 1].max(-1)
+    in_lane = (y_hi > -half_wid[:, None]) & (y_lo < half_wid[:, None])
+    ahead = ts.agent_mask[:, 1:] & in_lane & (x_hi > 0.0)
+    gap = np.where(ahead, np.maximum(x_lo - half_len[:, None], 0.0), np.inf)
+    k = gap.argmin(-1)
+    rows = np.arange(len(k))
+    v_lead = np.maximum(ts.agent_velocity[rows, 1 + k, 0].astype(np.float64), 0.0)
+    return gap[rows, k], np.where(np.isfinite(gap[rows, k]), v_lead, 0.0)
+
+
+def safe_speed(gap: np.ndarray, v_lead: np.ndarray, cfg: GuardConfig) -> np.ndarray:
+    """Krauss's safe speed (B,) m/s for gaps (B,) m and leader speeds (B,) m/s."""
+    g = np.maximum(gap - cfg.min_gap, 0.0)
+    bt = cfg.decel * cfg.reaction_s
+    with np.errstate(invalid="ignore"):
+        v = -bt + np.sqrt(bt * bt + v_lead ** 2 + 2.0 * cfg.decel * g)
+    return np.where(np.isfinite(gap), v, np.inf)
+
+
+def guard_logits(logits: torch.Tensor, ts: TokenSet, cfg: GuardConfig,
+                 vocab: ActionVocab = ActionVocab()) -> tuple[torch.Tensor, torch.Tensor]:
+    """Logits (B, A) with the unsafe actions set to −inf, and the probability mass (B,)
+    the model had put on them (0 where the guard left the choice alone)."""
+    gap, v_lead = leader_ahead(ts, cfg.corridor_m)
+    v = ts.agent_velocity[:, 0, 0].astype(np.float64)
+    a_max = (safe_speed(gap, v_lead, cfg) - v) / DT_MODEL  # (B,) m/s², inf = free road
+    accel = torch.as_tensor(vocab.accel_values, dtype=logits.dtype)
+    accel = accel.repeat_interleave(vocab.num_yaw_rate)  # (A,) per action id
+    unsafe = accel[None] > torch.as_tensor(a_max, dtype=logits.dtype)[:, None]
+    unsafe &= accel[None] > accel.min()  # the strongest braking always remains
+    removed = (torch.softmax(logits.float(), -1) * unsafe).sum(-1)
+    return logits.masked_fill(unsafe, float("-inf")), removed

@@ -1,0 +1,143 @@
+from dataclasses import replace
+from pathlib import Path
+
+import numpy as np
+import pytest
+import torch
+
+from kigras_sumo.actions import ActionVocab
+from kigras_sumo.data.carfollowing import FollowingPair, pair_scene
+from kigras_sumo.guard import GuardConfig, guard_logits, leader_ahead, safe_speed
+from kigras_sumo.model import KigrasModel, ModelConfig
+from kigras_sumo.rollout import RolloutConfig, rollout
+from kigras_sumo.sampling import SamplingConfig
+from kigras_sumo.tokens import StaticMap, WorldState, build_tokens
+from kigras_sumo.types import AgentType
+
+ROOT = Path(__file__).resolve().parents[1]
+VOCAB = ActionVocab()
+
+
+def _world(xy, yaw, speed):
+    n = len(xy)
+    return WorldState(xy=np.asarray(xy, float), yaw=np.asarray(yaw, float),
+                      speed=np.asarray(speed, float), length=np.full(n, 4.5),
+                      width=np.full(n, 1.8), agent_type=np.full(n, AgentType.VEHICLE, np.int8),
+                      valid=np.ones(n, bool))
+
+
+def _tokens(world):
+    scene = pair_scene(FollowingPair("p", np.zeros(3), np.zeros(3), np.full(3, 50.0),
+                                     np.zeros(3), 4.5, 1.8, 4.5, 1.8))
+    return build_tokens(world, np.array([0]), StaticMap.build(scene.roadmap),
+                        scene.signals[:, 0], scene.routes[[0]])
+
+
+def test_the_leader_is_the_nearest_box_in_the_corridor_ahead():
+    # ego at the origin at 15 m/s; ahead: a stopped car 24.5 m (gap 20 m) in its lane, a
+    # nearer one in the next lane, one behind, and one crossing at 40 m
+    world = _world([[0, 0], [24.5, 0.3], [10, 3.6], [-10, 0], [40, 0]],
+                   [0, 0, 0, 0, np.pi / 2], [15, 0, 20, 15, 8])
+    gap, v_lead = leader_ahead(_tokens(world), corridor_m=0.3)
+    np.testing.assert_allclose(gap, [20.0], atol=1e-4)
+    np.testing.assert_allclose(v_lead, [0.0], atol=1e-6)
+    moving = _world([[0, 0], [30, 0]], [0, 0.2], [15, 10])
+    gap, v_lead = leader_ahead(_tokens(moving), 0.3)
+    assert 25.0 < gap[0] < 25.5 and v_lead[0] == pytest.approx(10 * np.cos(0.2), abs=1e-4)
+    free = _world([[0, 0], [-30, 0]], [0, 0], [15, 15])
+    gap, v_lead = leader_ahead(_tokens(free), 0.3)
+    assert np.isinf(gap[0]) and v_lead[0] == 0.0
+
+
+def test_safe_speed_is_krauss_and_lets_a_stopped_follower_wait():
+    cfg = GuardConfig()
+    v = safe_speed(np.array([21.0, 1.0, np.inf]), np.array([0.0, 0.0, 5.0]), cfg)
+    bt = 4.5 * 0.5
+    assert v[0] == pytest.approx(-bt + np.sqrt(bt ** 2 + 2 * 4.5 * 20.0))
+    assert v[1] == pytest.approx(0.0) and np.isinf(v[2])
+
+
+def test_unsafe_accelerations_are_masked_and_the_strongest_braking_remains():
+    world = _world([[0, 0], [24.5, 0]], [0, 0], [15, 0])  # needs hard braking
+    ts = _tokens(world)
+    logits = torch.zeros(1, len(VOCAB))
+    guarded, removed = guard_logits(logits, ts, GuardConfig())
+    v_safe = safe_speed(np.array([20.0]), np.array([0.0]), GuardConfig())[0]
+    a_max = (v_safe - 15.0) / 0.5
+    accel = np.repeat(VOCAB.accel_values, VOCAB.num_yaw_rate)
+    allowed = torch.isfinite(guarded[0]).numpy()
+    np.testing.assert_array_equal(allowed, (accel <= a_max + 1e-5) | (accel == accel.min()))
+    assert removed[0] == pytest.approx(1 - allowed.mean(), abs=1e-5)
+    wall = _world([[0, 0], [5.0, 0]], [0, 0], [15, 0])  # too late to stop: brake fully
+    guarded, _ = guard_logits(logits, _tokens(wall), GuardConfig())
+    assert set(accel[torch.isfinite(guarded[0]).numpy()]) == {accel.min()}
+    free = _world([[0, 0]], [0], [15])
+    guarded, removed = guard_logits(logits, _tokens(free), GuardConfig())
+    assert torch.isfinite(guarded).all() and removed[0] == 0
+
+
+def _full_throttle_model():
+    """A tiny model that wants as much acceleration as it can get, straight ahead: its
+    logits grow with the acceleration and fall steeply with the yaw rate."""
+    torch.manual_seed(0)
+    model = KigrasModel(ModelConfig(d_model=16, heads=2, fusion_layers=1, temporal_layers=1,
+                                    max_steps=6)).eval()
+    u = VOCAB.decode(np.arange(len(VOCAB)))
+    with torch.no_grad():
+        model.head.weight.zero_()
+        model.head.bias.copy_(torch.as_tensor(4.0 * u[:, 0] - 200.0 * np.abs(u[:, 1])))
+    return model
+
+
+GREEDY = SamplingConfig(mode="greedy")
+
+
+def test_a_guarded_rollout_stops_behind_a_stopped_car():
+    t = 120
+    pair = FollowingPair("stop", np.arange(t) * 0.1, np.full(t, 15.0), np.full(t, 60.0),
+                         np.zeros(t), 4.5, 1.8, 4.5, 1.8)
+    pair.follower_pos[:] = 15.0 * np.arange(t) * 0.1  # the log: 15 m/s towards it
+    scene = pair_scene(pair)
+    static = StaticMap.build(scene.roadmap)
+    cfg = RolloutConfig(num_rollouts=1, current=10, history_smoothing_s=0.0, sampling=GREEDY)
+    driven = np.array([0])
+    free = rollout(_full_throttle_model(), scene, static, cfg, driven)
+    safe = rollout(_full_throttle_model(), scene, static, replace(cfg, guard=GuardConfig()),
+                   driven)
+    leader_rear = 60.0 - 4.5
+    front = lambda r: r.states[:, 0, :, 0] + 2.25  # noqa: E731 - follower's front bumper
+    assert front(free).max() > leader_rear  # unguarded: it drives into the car
+    assert front(safe).max() < leader_rear and safe.states[:, 0, -1, 3].max() < 0.5
+
+
+def test_the_guard_in_sumo_stops_a_driven_car_behind_a_stopped_one():
+    import libsumo as sim
+
+    from kigras_sumo.sumo.controller import attach
+    from kigras_sumo.sumo.run import COLLISIONS
+
+    sim.start(["sumo", "-n", str(ROOT / "networks/freeway/freeway.net.xml"), "--step-length",
+               "0.1", "--no-step-log", "true", "--no-warnings", "true", *COLLISIONS])
+    try:
+        sim.route.add("r", ["AB", "BC", "CD"])  # (released on its last edge)
+        sim.vehicle.add("leader", "r", departPos="300", departSpeed="0", departLane="2")
+        # 40 m behind it at 12 m/s: inside the 50 m the tokens (and so the guard) can see
+        sim.vehicle.add("follower", "r", departPos="255", departSpeed="12", departLane="2")
+        sim.simulationStep()
+        sim.vehicle.setSpeedMode("leader", 0)
+        for v in ("leader", "follower"):  # no overtaking: it must stop behind the leader
+            sim.vehicle.setLaneChangeMode(v, 0)
+        sim.vehicle.setSpeed("leader", 0.0)
+        ctl = attach(sim, _full_throttle_model(), ids="follower", guard=GuardConfig(),
+                     sampling=GREEDY)
+        collisions = 0
+        for _ in range(300):
+            sim.simulationStep()
+            collisions += len(sim.simulation.getCollisions())
+        assert ctl.counters.driven == 1 and "follower" in ctl.driven
+        assert collisions == 0 and ctl.counters.guarded > 0
+        gap = sim.vehicle.getLanePosition("leader") - 5.0 - sim.vehicle.getLanePosition(
+            "follower")
+        assert 0.0 < gap < 30.0 and sim.vehicle.getSpeed("follower") < 0.5
+    finally:
+        sim.close()
