@@ -6,7 +6,10 @@ what is ahead of it (SUMO's Krauss safe speed,
 ``v_safe = −b·τ + √((b·τ)² + v_lead² + 2·b·(gap − min_gap))``) is removed; when nothing
 is left, the strongest braking remains. Lateral choices are untouched.
 
-"What is ahead" is read from the very token set the model sees (its frame, its agents):
+"What is ahead" is read from the very token set the model sees (its frame, its agents,
+within its 50 m — at 19 m/s a stopped car 50 m ahead is about the last one it can still
+stop for at 4.5 m/s²; in SUMO the leader along the vehicle's lanes is added, see
+:func:`guard_logits`):
 the nearest box, vehicle or pedestrian, whose extent in the target's frame overlaps the
 target's lane corridor (its half-width plus a margin) in front of it; that box's speed
 along the target's heading is the leader speed (0 if it comes towards the target).
@@ -75,12 +78,21 @@ def safe_speed(gap: np.ndarray, v_lead: np.ndarray, cfg: GuardConfig) -> np.ndar
 
 
 def guard_logits(logits: torch.Tensor, ts: TokenSet, cfg: GuardConfig,
-                 vocab: ActionVocab = ActionVocab()) -> tuple[torch.Tensor, torch.Tensor]:
+                 vocab: ActionVocab = ActionVocab(),
+                 leaders: tuple[np.ndarray, np.ndarray] | None = None
+                 ) -> tuple[torch.Tensor, torch.Tensor]:
     """Logits (B, A) with the unsafe actions set to −inf, and the probability mass (B,)
-    the model had put on them (0 where the guard left the choice alone)."""
+    the model had put on them (0 where the guard left the choice alone).
+
+    ``leaders``: more (gap (B,) m, speed (B,) m/s) leaders known by other means — in SUMO,
+    the leader along the vehicle's lanes beyond the tokens' 50 m; the slower safe speed
+    of the two rules."""
     gap, v_lead = leader_ahead(ts, cfg.corridor_m)
+    v_safe = safe_speed(gap, v_lead, cfg)
+    if leaders is not None:
+        v_safe = np.minimum(v_safe, safe_speed(*leaders, cfg))
     v = ts.agent_velocity[:, 0, 0].astype(np.float64)
-    a_max = (safe_speed(gap, v_lead, cfg) - v) / DT_MODEL  # (B,) m/s², inf = free road
+    a_max = (v_safe - v) / DT_MODEL  # (B,) m/s², inf = free road
     accel = torch.as_tensor(vocab.accel_values, dtype=logits.dtype)
     accel = accel.repeat_interleave(vocab.num_yaw_rate)  # (A,) per action id
     unsafe = accel[None] > torch.as_tensor(a_max, dtype=logits.dtype)[:, None]

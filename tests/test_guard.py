@@ -121,8 +121,8 @@ def test_the_guard_in_sumo_stops_a_driven_car_behind_a_stopped_one():
     try:
         sim.route.add("r", ["AB", "BC", "CD"])  # (released on its last edge)
         sim.vehicle.add("leader", "r", departPos="300", departSpeed="0", departLane="2")
-        # 40 m behind it at 12 m/s: inside the 50 m the tokens (and so the guard) can see
-        sim.vehicle.add("follower", "r", departPos="255", departSpeed="12", departLane="2")
+        # 150 m behind it: beyond the tokens' 50 m, the leader along its lane rules
+        sim.vehicle.add("follower", "r", departPos="150", departSpeed="12", departLane="2")
         sim.simulationStep()
         sim.vehicle.setSpeedMode("leader", 0)
         for v in ("leader", "follower"):  # no overtaking: it must stop behind the leader
@@ -131,7 +131,7 @@ def test_the_guard_in_sumo_stops_a_driven_car_behind_a_stopped_one():
         ctl = attach(sim, _full_throttle_model(), ids="follower", guard=GuardConfig(),
                      sampling=GREEDY)
         collisions = 0
-        for _ in range(300):
+        for _ in range(400):
             sim.simulationStep()
             collisions += len(sim.simulation.getCollisions())
         assert ctl.counters.driven == 1 and "follower" in ctl.driven

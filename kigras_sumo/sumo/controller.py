@@ -32,7 +32,7 @@ from kigras_sumo.kinematics import ctra_step
 from kigras_sumo.kvcache import TemporalCache
 from kigras_sumo.rollout import token_batch
 from kigras_sumo.sampling import SamplingConfig, sample
-from kigras_sumo.sumo.world import lanes_of_route, read_agents, read_signals
+from kigras_sumo.sumo.world import lane_leaders, lanes_of_route, read_agents, read_signals
 from kigras_sumo.tokens import StaticMap, build_tokens
 
 
@@ -263,7 +263,8 @@ class KigrasController:
             h = self.model.encode(token_batch(ts, self.prev[slots]))[:, 0]
             logits = self.cache.step(self.model, h, slots)
             if self.guard is not None:
-                logits, removed = guard_logits(logits, ts, self.guard, self.vocab)
+                logits, removed = guard_logits(logits, ts, self.guard, self.vocab,
+                                               lane_leaders(self.sim, vids, world, index))
                 self.counters.guarded += int((removed >= 0.01).sum())
             act = sample(logits, self.sampling, self._gen)
         self.prev[slots] = act

@@ -84,3 +84,21 @@ def lanes_of_route(net: SumoNetwork, edges: list[str]) -> np.ndarray:
     for a, b in zip(edges[:-1], edges[1:], strict=True):
         rows.extend(net.via_lanes.get((a, b), ()))
     return np.array(sorted(set(rows)), dtype=np.int64)
+
+
+def lane_leaders(sim, vids: list[str], world: WorldState, index: dict[str, int],
+                 lookahead_m: float = 200.0) -> tuple[np.ndarray, np.ndarray]:
+    """Bumper-to-bumper gap (m) and speed (m/s, from ``world`` at rows ``index``) of each
+    vehicle's leader along its lanes — SUMO's getLeader, whose distance excludes the
+    follower's minGap —; inf / 0 where there is none within ``lookahead_m``."""
+    gap, speed = np.full(len(vids), np.inf), np.zeros(len(vids))
+    for k, v in enumerate(vids):
+        try:
+            got = sim.vehicle.getLeader(v, lookahead_m)
+            if got and got[0]:
+                gap[k] = max(got[1] + sim.vehicle.getMinGap(v), 0.0)
+                j = index.get(got[0])
+                speed[k] = world.speed[j] if j is not None else 0.0
+        except Exception:  # noqa: BLE001 - no lane leader known for this one
+            continue
+    return gap, speed
