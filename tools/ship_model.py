@@ -52,8 +52,9 @@ def card(work: Path) -> str:
         "| shards | sources | agents | 2 Hz steps | label error (m) |", "|---|---|---|---|---|",
         *_shard_rows(ngsim), *_shard_rows(sumo), "",
         "NGSIM: US-101, Lankershim, Peachtree (CommonRoad) and I-80 (SMARTS), real human "
-        "driving. SUMO: 2 h of SUMO's own drivers (Krauss defaults) on the five networks of "
-        "`networks/` — synthetic, and so a different behaviour than the humans'.",
+        f"driving, {_smoothing(ngsim)} SUMO: 2 h of SUMO's own drivers (Krauss defaults) "
+        "on the five networks of `networks/` — synthetic, and so a different behaviour than "
+        "the humans'.",
         "", "## Validation cross-entropy (nats, teacher forcing)", "",
         "| site | CE |", "|---|---|", *site_rows, f"| all | {val['val_ce']:.3f} |", "",
         "For scale: the paper reports 1.786 on WOMD validation with 0.7 M parameters trained "
@@ -66,6 +67,15 @@ def card(work: Path) -> str:
         "- Closed loop (realism, SUMO, car-following) it is weak: see the measured figures "
         "below and `docs/benchmarks.md`. Treat it as a baseline to improve, not a validated "
         "driver.", ""] + _measured(work))
+
+
+def _smoothing(summary: dict) -> str:
+    sigma = (summary.get("smooth_config") or {}).get("sigma_s", 0.0)
+    if not sigma:
+        return "labelled from the raw logs (no smoothing)."
+    return (f"smoothed (Gaussian σ = {sigma:g} s, `kigras_sumo/smoothing.py`) before "
+            "labelling; the label error above is against the smoothed log; rollouts smooth "
+            "their 1 s history the same way.")
 
 
 def _measured(work: Path) -> list[str]:
