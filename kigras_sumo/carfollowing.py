@@ -147,9 +147,10 @@ def calibrate(kind: type[IDM] | type[Krauss], pairs: list[FollowingPair],
 
 
 def kigras_follow(model, pair: FollowingPair, rollouts: int = 4, seed: int = 0,
-                  sampling=None) -> tuple[np.ndarray, np.ndarray]:
+                  sampling=None, guard=None) -> tuple[np.ndarray, np.ndarray]:
     """Gaps and speeds (R, T) of the follower driven by KiGRAS from 1 s of logged history
-    (the first 10 steps are the log), the leader replayed as the only other agent."""
+    (the first 10 steps are the log), the leader replayed as the only other agent;
+    ``guard``: the optional safe-speed guard (:class:`kigras_sumo.guard.GuardConfig`)."""
     from kigras_sumo.data.carfollowing import pair_scene
     from kigras_sumo.rollout import RolloutConfig, rollout
     from kigras_sumo.sampling import SamplingConfig
@@ -157,7 +158,7 @@ def kigras_follow(model, pair: FollowingPair, rollouts: int = 4, seed: int = 0,
 
     scene = pair_scene(pair)
     cfg = RolloutConfig(num_rollouts=rollouts, current=10, seed=seed,
-                        sampling=sampling or SamplingConfig())
+                        sampling=sampling or SamplingConfig(), guard=guard)
     res = rollout(model, scene, StaticMap.build(scene.roadmap), cfg, driven=np.array([0]))
     st = res.states[:, 0]  # (R, F, 4) centre x, y, yaw, v from step 10 on
     front = st[..., 0] + 0.5 * pair.follower_length * np.cos(st[..., 2])
@@ -174,7 +175,8 @@ def compare(model, train: list[FollowingPair], val: list[FollowingPair], rollout
     """Every method on the validation pairs: (metrics, gaps). ``metrics``: method → mean
     spacing / speed RMSE over pairs, pairs with a collision, smallest gap, and the
     parameters; ``gaps``: method → (P, T) gaps (KiGRAS: its first rollout) for pictures.
-    KiGRAS's figures are means over its ``rollouts`` sampled futures per pair."""
+    KiGRAS's figures are means over its ``rollouts`` sampled futures per pair; it runs as
+    it is (``kigras``) and with the safe-speed guard (``kigras_guard``)."""
     batch = Batch.of(val)
     out, gaps = {"log": _summary(scores(batch.log_gap, batch.log_speed, batch))}, {
         "log": batch.log_gap}
@@ -188,17 +190,26 @@ def compare(model, train: list[FollowingPair], val: list[FollowingPair], rollout
         out[name] = {**out.get(name, {}), **_summary(s), "params": vars(m).copy()}
         gaps[name] = g
     if model is not None:
-        rows = []
-        for k, pair in enumerate(val):
-            g, v = kigras_follow(model, pair, rollouts, seed=k)
-            rows.append((scores(g, v, Batch.of([pair] * rollouts)), g[0]))
-            if progress is not None:
-                progress(1)
-        merged = {key: np.concatenate([r[0][key] for r in rows]) for key in rows[0][0]}
-        out["kigras"] = {**_summary(merged), "rollouts": rollouts}
-        gaps["kigras"] = np.stack([np.pad(g, (0, batch.mask.shape[1] - len(g)), mode="edge")
-                                   for _, g in rows])
+        from kigras_sumo.guard import GuardConfig
+
+        for name, guard in (("kigras", None), ("kigras_guard", GuardConfig())):
+            out[name], gaps[name] = _kigras_rows(model, val, rollouts, guard, batch, progress)
     return out, gaps
+
+
+def _kigras_rows(model, val: list[FollowingPair], rollouts: int, guard, batch: Batch,
+                 progress) -> tuple[dict, np.ndarray]:
+    """KiGRAS on every validation pair: its summary and (P, T) gaps of its first rollout."""
+    rows = []
+    for k, pair in enumerate(val):
+        g, v = kigras_follow(model, pair, rollouts, seed=k, guard=guard)
+        rows.append((scores(g, v, Batch.of([pair] * rollouts)), g[0]))
+        if progress is not None:
+            progress(1)
+    merged = {key: np.concatenate([r[0][key] for r in rows]) for key in rows[0][0]}
+    gaps = np.stack([np.pad(g, (0, batch.mask.shape[1] - len(g)), mode="edge")
+                     for _, g in rows])
+    return {**_summary(merged), "rollouts": rollouts}, gaps
 
 
 def _summary(s: dict[str, np.ndarray]) -> dict:

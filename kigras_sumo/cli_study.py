@@ -107,7 +107,7 @@ def _run_carfollowing(args: argparse.Namespace) -> int:
 
     train, val = split_pairs(read_pairs(args.data or DEFAULT_PATH))
     model = None if args.no_kigras else load_model(args.model)
-    with tqdm(total=len(val) if model else 0, desc="kigras", unit="pair") as bar:
+    with tqdm(total=2 * len(val) if model else 0, desc="kigras", unit="pair") as bar:
         metrics, gaps = compare(model, train, val, args.rollouts, bar.update)
     args.out.mkdir(parents=True, exist_ok=True)
     with atomic_write(args.out / "metrics.json", "w") as f:

@@ -34,3 +34,41 @@ def test_bad_config():
         SamplingConfig(mode="beam")
     with pytest.raises(ValueError):
         SamplingConfig(top_p=0.0)
+
+
+def _reference_top_p(logits: torch.Tensor, p: float) -> torch.Tensor:
+    """The definition, by a full sort: the kept mask of the smallest prefix of mass ≥ p."""
+    probs = torch.softmax(logits, -1)
+    sp, order = probs.sort(-1, descending=True)
+    keep_sorted = sp.cumsum(-1) - sp < p
+    keep_sorted[:, 0] = True
+    return torch.zeros_like(probs, dtype=torch.bool).scatter(-1, order, keep_sorted)
+
+
+def test_the_fast_nucleus_is_the_full_sort_one_flat_and_peaked_rows_alike():
+    gen = torch.Generator().manual_seed(0)
+    peaked = torch.randn(30, 3969, generator=gen) * 4.0  # mass in a few actions
+    flat = torch.randn(30, 3969, generator=gen) * 0.1  # p needs > 256 candidates
+    logits = torch.cat([peaked, flat])
+    for p in (0.5, 0.95):
+        fast = torch.isfinite(top_p_filter(logits, p))
+        assert torch.equal(fast, _reference_top_p(logits, p))
+    assert torch.isfinite(top_p_filter(flat, 0.95)).sum(-1).min() > 256
+    masked = peaked.clone()
+    masked[:, 100:] = float("-inf")  # a guard's mask: zero-probability entries stay out
+    fast = torch.isfinite(top_p_filter(masked, 1.0))
+    assert fast[:, :100].all() and not fast[:, 100:].any()
+
+
+def test_sampled_actions_stay_in_the_nucleus_and_follow_it():
+    gen = torch.Generator().manual_seed(3)
+    logits = torch.cat([torch.randn(1, 3969, generator=gen) * 4.0,
+                        torch.randn(1, 3969, generator=gen) * 0.1])
+    many = logits.repeat_interleave(4000, 0)
+    got = sample(many, SamplingConfig(top_p=0.9), torch.Generator().manual_seed(1))
+    kept = _reference_top_p(logits, 0.9)
+    assert kept[0, got[:4000]].all() and kept[1, got[4000:]].all()
+    probs = torch.softmax(logits[0], -1) * kept[0]
+    freq = torch.bincount(got[:4000], minlength=3969).float() / 4000
+    top = probs.argsort(descending=True)[:5]
+    assert torch.allclose(freq[top], (probs / probs.sum())[top], atol=0.03)
