@@ -130,7 +130,7 @@ def _add_compare(sub: argparse._SubParsersAction) -> None:
                     "(trips, travel time, speed, collisions, SSM conflicts), "
                     "DIR/distributions.png, DIR/results.json, and each run's outputs.")
     p.add_argument("scenario", help="a registered scenario name or a .sumocfg")
-    p.add_argument("--drivers", default="kigras,krauss,idm,eidm")
+    p.add_argument("--drivers", default="kigras,kigras_guard,krauss,idm,eidm")
     p.add_argument("--seeds", type=int, default=3)
     p.add_argument("--end", type=float, default=900.0, help="simulated seconds per run")
     p.add_argument("--model", type=Path, help="model file (default: the shipped one)")

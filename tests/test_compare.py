@@ -20,13 +20,15 @@ def test_compare_runs_every_driver_end_to_end(tmp_path):
     assert main(["compare", "intersection", "--seeds", "1", "--end", "40", "--workers", "2",
                  "--model", str(tmp_path / "m.pt"), "--out", str(out)]) == 0
     runs = json.loads((out / "results.json").read_text())["runs"]
-    assert [r["driver"] for r in runs] == ["kigras", "krauss", "idm", "eidm"]
+    drivers = ["kigras", "kigras_guard", "krauss", "idm", "eidm"]
+    assert [r["driver"] for r in runs] == drivers
     for r in runs:
         assert "error" not in r and r["simulated_s"] >= 39.9
         assert sum(r["histograms"]["speed"]) > 100 and (out / f"{r['driver']}_s0/ssm.xml").exists()
-    assert runs[0]["kigras"]["driven"] > 0 and runs[1]["kigras"] is None
+    assert runs[0]["kigras"]["driven"] > 0 and runs[1]["kigras"]["guarded"] >= 0
+    assert runs[2]["kigras"] is None
     report = (out / "report.md").read_text()
-    assert all(f"| {d} |" in report for d in ("kigras", "krauss", "idm", "eidm"))
+    assert all(f"| {d} |" in report for d in drivers)
     assert (out / "distributions.png").stat().st_size > 0
 
 
