@@ -132,7 +132,7 @@ def sumo_rollouts(scene: Scene, cfg: Path, method: str, current: int, rollouts: 
                   model=None) -> tuple[np.ndarray, np.ndarray]:
     """R runs with seeds 0 … R − 1: states (R, D, F, 4) and the driven agents (D,).
 
-    Every run is a forked child process: libsumo holds one simulation per process, and a
+    Every run is a child process: libsumo holds one simulation per process, and a
     second co-simulation run in the same process (the controller attached) fails inside
     SUMO's step in 1.28 ("This is not a string vector-option", or a crash)."""
     runs = [_in_child(drive_window, scene, cfg, method, current, seed, model)
@@ -149,11 +149,21 @@ def _child(conn, fn, args) -> None:
         conn.close()
 
 
+PRELOAD = ["kigras_sumo.sumo.replay", "kigras_sumo.sumo.controller", "kigras_sumo.load"]
+
+
 def _in_child(fn, *args):
-    """fn(*args) in a forked process (the arguments are not pickled, the result is)."""
+    """fn(*args) in a fresh child process; the arguments and the result are pickled.
+
+    Children come from a fork server (its modules preloaded, so a child starts in
+    milliseconds), never from a fork of this process: once torch has run here its OpenMP
+    thread pool exists, and a forked child that runs torch deadlocks in it or crashes
+    (the "SUMO process died (exit code -11)" of earlier sumo_kigras runs).
+    """
     import multiprocessing as mp
 
-    ctx = mp.get_context("fork")
+    ctx = mp.get_context("forkserver")
+    ctx.set_forkserver_preload(PRELOAD)
     parent, child = ctx.Pipe(duplex=False)
     proc = ctx.Process(target=_child, args=(child, fn, args))
     proc.start()
