@@ -22,6 +22,7 @@ import torch.distributed as dist
 
 from kigras_sumo.atomic import atomic_write
 from kigras_sumo.dataset import ShardSet
+from kigras_sumo.errors import DataError
 from kigras_sumo.model import KigrasModel, ModelConfig
 
 
@@ -29,7 +30,12 @@ from kigras_sumo.model import KigrasModel, ModelConfig
 class TrainConfig:
     """batch_size: windows per step (summed over ranks); lr: OneCycle peak; epochs; or
     stop after ``time_budget_s`` seconds (the schedule is then fitted to the budget
-    measured on the first steps); ``max_train_sources``: cap on windows (0 = all)."""
+    measured on the first steps); ``max_train_sources``: cap on windows (0 = all).
+
+    prev_dropout: the share of steps whose previous action is replaced by the start token
+    (the model must then read the scene, not copy its last action — against the copycat
+    failure of behaviour cloning with history); init: a model file (``RUN/model.pt``) to
+    start from instead of random weights (fine-tuning; a checkpoint in ``out`` wins)."""
 
     batch_size: int = 256
     lr: float = 2e-4
@@ -42,10 +48,14 @@ class TrainConfig:
     threads: int = 0  # torch threads per rank (0: torch's default)
     checkpoint_every_s: float = 600.0  # also checkpoint within an epoch, this often
     site_weights: dict[str, float] = field(default_factory=dict)  # site → repeats per epoch
+    prev_dropout: float = 0.0
+    init: str = ""
 
     def __post_init__(self) -> None:
         if self.batch_size < 1 or self.lr <= 0 or self.epochs < 1:
             raise ValueError("TrainConfig: batch_size, lr and epochs must be positive")
+        if not 0.0 <= self.prev_dropout < 1.0:
+            raise ValueError("TrainConfig: prev_dropout must be in [0, 1)")
         bad = [k for k, v in self.site_weights.items()
                if not isinstance(v, (int, float)) or v < 0]
         if bad:
@@ -176,6 +186,8 @@ def train(data: list[Path], out: Path, model_cfg: ModelConfig = ModelConfig(),
     train_set = ShardSet.load(data, "train")
     val_set = ShardSet.load(data, "val")
     model = KigrasModel(model_cfg).to(device)
+    if cfg.init:
+        _init_from(model, Path(cfg.init))
     net = torch.nn.parallel.DistributedDataParallel(model) if world > 1 else model
     opt = torch.optim.AdamW(model.parameters(), lr=cfg.lr, weight_decay=cfg.weight_decay)
     w = model_cfg.max_steps
@@ -186,8 +198,13 @@ def train(data: list[Path], out: Path, model_cfg: ModelConfig = ModelConfig(),
     expected = int(sum(float(cfg.site_weights.get(s, 1.0)) for s in site))
     steps_per_epoch = max(1, expected // (per_rank * world))
 
+    drop_gen = torch.Generator().manual_seed(cfg.seed + 1000 + rank)
+
     def run_step(sel: np.ndarray) -> torch.Tensor:
         batch, targets = train_set.batch(first[sel], length[sel], w)
+        if cfg.prev_dropout > 0:
+            hide = torch.rand(batch.prev.shape, generator=drop_gen) < cfg.prev_dropout
+            batch.prev.masked_fill_(hide, model_cfg.start_token)
         _, loss = net(batch.to(device), targets.to(device))
         opt.zero_grad(set_to_none=True)
         loss.backward()
@@ -245,6 +262,16 @@ def train(data: list[Path], out: Path, model_cfg: ModelConfig = ModelConfig(),
                "model_config": model_cfg.to_dict(), "train_config": asdict(cfg)}
     _finish(out, model, summary, rank)
     return summary
+
+
+def _init_from(model: KigrasModel, path: Path) -> None:
+    """Start from the weights of a model file (its architecture must be this one)."""
+    from kigras_sumo.load import load_model
+
+    src = load_model(path)
+    if src.cfg.to_dict() != model.cfg.to_dict():
+        raise DataError(path, "init model's architecture differs from the [model] config")
+    model.load_state_dict(src.state_dict())
 
 
 def _resume(ckpt: Path, model: KigrasModel, opt, device: torch.device

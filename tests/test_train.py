@@ -62,6 +62,27 @@ def test_training_lowers_the_loss_writes_and_resumes(tmp_path, shards):
     assert resumed["epochs"] == 12 and resumed["steps"] > summary["steps"]
 
 
+def test_fine_tuning_from_a_model_with_previous_actions_hidden(tmp_path, shards):
+    from kigras_sumo.load import load_model
+
+    def run(name: str, epochs: int, extra: str = "") -> tuple[dict, float]:
+        cfg = tmp_path / f"{name}.toml"
+        cfg.write_text(TINY.format(epochs=epochs) + extra)
+        assert main(["train", "--data", str(shards), "--out", str(tmp_path / name),
+                     "--config", str(cfg)]) == 0
+        rows = (tmp_path / name / "metrics.jsonl").read_text().splitlines()
+        ce = [json.loads(r)["train_ce"] for r in rows if "train_ce" in r][-1]
+        return json.loads((tmp_path / name / "summary.json").read_text()), ce
+
+    run("base", 10)
+    _, scratch_ce = run("scratch", 1, "prev_dropout = 0.5\n")
+    ft, ft_ce = run("ft", 1, f'prev_dropout = 0.5\ninit = "{tmp_path}/base/model.pt"\n')
+    assert ft_ce < scratch_ce - 0.5  # it began from the trained weights
+    assert ft["train_config"]["prev_dropout"] == 0.5
+    a, b = load_model(tmp_path / "base" / "model.pt"), load_model(tmp_path / "ft" / "model.pt")
+    assert not torch.equal(a.head.weight, b.head.weight)  # and trained on
+
+
 def test_bad_training_config(tmp_path, shards, capsys):
     bad = tmp_path / "bad.toml"
     bad.write_text("[model]\nwidth = 3\n")
