@@ -15,6 +15,7 @@ LOG_STEPS_PER_ACTION: int = round(DT_MODEL / DT_LOG)
 
 LOG_SMOOTHING_S: float = 0.5
 """σ (s) of the Gaussian smoothing of real logs before labelling (kigras_sumo.smoothing).
-On NGSIM (``python tools/measure_smoothing.py``) it cuts the mean change between
-consecutive 0.5 s action labels from 1.9 to 0.5 m/s² on US-101, 2.8 to 0.8 on Peachtree,
-1.2 to 0.5 on Lankershim, and moves positions by 0.09 m on average."""
+On all NGSIM recordings (``python tools/measure_smoothing.py``, docs/smoothing.json) it
+cuts the mean change between consecutive 0.5 s action labels from 1.77 to 0.49 m/s² on
+US-101, 2.23 to 0.76 on Peachtree, 1.03 to 0.30 on Lankershim, 0.76 to 0.41 on I-80,
+while the labels' replay stays within 0.09 m of the raw US-101 log (p95 0.24 m)."""

@@ -1,10 +1,9 @@
 """Zero-phase smoothing of logged tracks before the inverse kinematics.
 
-NGSIM positions come from video tracking and are noisy at the decimetre-to-metre level;
-the inverse kinematics fits them to 5 cm, so without smoothing the noise becomes the
-labels: on raw US-101 consecutive 0.5 s actions differ by 1.8 m/s² on average (SUMO's own
-recordings: 0.45), the model learns to predict noise, and the signal it should learn
-(brake for a slower car ahead) drowns in it. See the README, "Data: smoothing".
+NGSIM positions come from video tracking and are noisy at the decimetre level; the
+inverse kinematics fits them to 5 cm, so without smoothing the noise becomes the labels:
+on raw US-101 consecutive 0.5 s actions differ by 1.77 m/s² on average (SUMO's own
+recordings: 0.45), and the model learns to predict noise. See the README, "Data: smoothing".
 
 The smoother is a Gaussian kernel of standard deviation ``sigma_s`` applied as a
 normalised convolution over each contiguous run of valid steps: invalid steps get no
