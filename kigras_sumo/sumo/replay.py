@@ -171,6 +171,7 @@ def _in_child(fn, *args):
     try:
         status, value = parent.recv()
     except EOFError:
+        proc.join()
         status, value = "error", f"the SUMO process died (exit code {proc.exitcode})"
     proc.join()
     if status != "ok":
