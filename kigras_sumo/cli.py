@@ -289,9 +289,12 @@ def _run_run(args: argparse.Namespace) -> int:
 def _add_demo(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser("demo", help="the default model driving half the cars of a scenario",
                        description="Run a registered scenario (default: intersection) with its "
-                                   "kigras.toml takeover options and print the summary.")
+                                   "kigras.toml takeover options and the safety guard, and "
+                                   "print the summary.")
     p.add_argument("scenario", nargs="?", default="intersection")
     p.add_argument("--end", type=float, default=300.0, help="simulated seconds")
+    p.add_argument("--no-guard", action="store_true",
+                   help="the model alone, without the safety guard (run's --guard)")
     p.add_argument("--out", type=Path, default=Path("out/demo"))
     p.set_defaults(run=_run_demo)
 
@@ -304,7 +307,7 @@ def _run_demo(args: argparse.Namespace) -> int:
     t = TakeoverConfig(**sc.takeover)
     ns = argparse.Namespace(config=sc.config, model=None, takeover=t.fraction, vtypes=None,
                             ids=None, gui=False, end=args.end, seed=t.seed, out=args.out,
-                            top_p=None)
+                            top_p=None, guard=not args.no_guard)
     return _run_run(ns)
 
 

@@ -178,3 +178,14 @@ def test_trip_summary_splits_driven_and_sumo_vehicles(tmp_path):
     assert s["driven"] == {"trips": 1, "mean_duration_s": 10.0, "mean_speed_mps": 10.0,
                            "mean_time_loss_s": 2.0}
     assert s["sumo"]["trips"] == 2 and s["sumo"]["mean_speed_mps"] == pytest.approx(3.75)
+
+
+def test_the_demo_runs_the_shipped_model_with_the_guard(tmp_path, capsys):
+    import json
+
+    from kigras_sumo.cli import main
+
+    assert main(["demo", "--end", "20", "--out", str(tmp_path)]) == 0
+    summary = json.loads((tmp_path / "summary.json").read_text())
+    assert summary["guard"] is not None and summary["simulated_s"] >= 19.9
+    assert "guard: intervened in" in capsys.readouterr().out
