@@ -11,11 +11,15 @@ from kigras_sumo.tokens import StaticMap
 TINY = ModelConfig(d_model=16, heads=2, fusion_layers=1, temporal_layers=1, max_steps=6)
 
 
-def test_rollouts_are_ctra_of_their_tokens_seeded_and_start_at_the_log():
+def _setup():
+    """A small synthetic scene, a tiny untrained model and the scene's static map."""
     torch.manual_seed(0)
     scene, _ = _scene(num_agents=4, num_tokens=6)
-    model = KigrasModel(TINY).eval()
-    static = StaticMap.build(scene.roadmap)
+    return scene, KigrasModel(TINY).eval(), StaticMap.build(scene.roadmap)
+
+
+def test_rollouts_are_ctra_of_their_tokens_seeded_and_start_at_the_log():
+    scene, model, static = _setup()
     # these CTRA tracks are exact (no noise to smooth): the history is used as logged
     cfg = RolloutConfig(num_rollouts=3, current=10, seed=5, history_smoothing_s=0.0)
     a = rollout(model, scene, static, cfg)
@@ -38,10 +42,7 @@ def test_rollouts_are_ctra_of_their_tokens_seeded_and_start_at_the_log():
 def test_the_smoothed_history_never_sees_the_future():
     from dataclasses import replace
 
-    torch.manual_seed(0)
-    scene, _ = _scene(num_agents=4, num_tokens=6)
-    model = KigrasModel(TINY).eval()
-    static = StaticMap.build(scene.roadmap)
+    scene, model, static = _setup()
     cfg = RolloutConfig(num_rollouts=2, current=10, seed=1, history_smoothing_s=0.5)
     a = rollout(model, scene, static, cfg)
     tr = scene.agents
