@@ -93,9 +93,10 @@ def guard_logits(logits: torch.Tensor, ts: TokenSet, cfg: GuardConfig,
         v_safe = np.minimum(v_safe, safe_speed(*leaders, cfg))
     v = ts.agent_velocity[:, 0, 0].astype(np.float64)
     a_max = (v_safe - v) / DT_MODEL  # (B,) m/s², inf = free road
-    accel = torch.as_tensor(vocab.accel_values, dtype=logits.dtype)
+    accel = torch.as_tensor(vocab.accel_values, dtype=logits.dtype, device=logits.device)
     accel = accel.repeat_interleave(vocab.num_yaw_rate)  # (A,) per action id
-    unsafe = accel[None] > torch.as_tensor(a_max, dtype=logits.dtype)[:, None]
+    unsafe = accel[None] > torch.as_tensor(a_max, dtype=logits.dtype,
+                                           device=logits.device)[:, None]
     unsafe &= accel[None] > accel.min()  # the strongest braking always remains
     removed = (torch.softmax(logits.float(), -1) * unsafe).sum(-1)
     return logits.masked_fill(unsafe, float("-inf")), removed

@@ -34,7 +34,9 @@ def _draw(probs: torch.Tensor, gen: torch.Generator | None) -> torch.Tensor:
     uniform draw against the row's cumulative mass (6× faster than torch.multinomial
     here). Zero-probability entries are never drawn."""
     cum = probs.cumsum(-1)
-    u = torch.rand(probs.shape[0], 1, generator=gen, dtype=cum.dtype) * cum[:, -1:]
+    u = torch.rand(probs.shape[0], 1, generator=gen, dtype=cum.dtype,
+                   device=gen.device if gen is not None else cum.device).to(cum.device)
+    u = u * cum[:, -1:]
     idx = (cum <= u).sum(-1).clamp_max(probs.shape[-1] - 1)
     return torch.where(probs.gather(-1, idx[:, None])[:, 0] > 0, idx, probs.argmax(-1))
 
