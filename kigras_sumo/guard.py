@@ -13,8 +13,10 @@ stop for at 4.5 m/s²; in SUMO the leader along the vehicle's lanes is added, se
 the nearest box, vehicle or pedestrian, whose extent in the target's frame overlaps the
 target's lane corridor (its half-width plus a margin) in front of it; that box's speed
 along the target's heading is the leader speed (0 if it comes towards the target).
-Boxes are taken by their axis-aligned extent in the target's frame, so a car crossing at
-a junction counts as an obstacle — conservative, as a yielding driver is.
+Boxes are taken by their axis-aligned extent in the target's frame; one heading well
+away from the target (crossing, turning, oncoming) counts only when it is imminent —
+without that filter guarded cars at a junction wait for each other (measured: 96 of 111
+still standing after an hour at the intersection).
 
 The guard is off by default (realism studies measure the model as it is); ``kigras-sumo
 run --guard`` turns it on, and the summary says how often it had to intervene.
@@ -42,17 +44,26 @@ class GuardConfig:
     reaction_s: float = DT_MODEL
     min_gap: float = 1.0
     corridor_m: float = 0.3
+    same_direction_deg: float = 45.0  # boxes heading further away than this from ours …
+    imminent_s: float = 1.0  # … count only within speed · imminent_s + 5 m (crossing)
 
     def __post_init__(self) -> None:
         if not (self.decel > 0 and self.reaction_s > 0 and self.min_gap >= 0
-                and self.corridor_m >= 0):
-            raise ValueError("GuardConfig: decel, reaction_s > 0; min_gap, corridor_m ≥ 0")
+                and self.corridor_m >= 0 and 0 <= self.same_direction_deg <= 180
+                and self.imminent_s >= 0):
+            raise ValueError("GuardConfig: decel, reaction_s > 0; min_gap, corridor_m, "
+                             "imminent_s ≥ 0; 0 ≤ same_direction_deg ≤ 180")
 
 
-def leader_ahead(ts: TokenSet, corridor_m: float) -> tuple[np.ndarray, np.ndarray]:
+def leader_ahead(ts: TokenSet, corridor_m: float, cfg: GuardConfig | None = None
+                 ) -> tuple[np.ndarray, np.ndarray]:
     """For each of the B targets: the gap (m) from its front to the nearest box ahead in
     its corridor (inf if none; 0 if one already overlaps it) and that box's speed along
-    the target's heading (m/s, ≥ 0). Both (B,) float64."""
+    the target's heading (m/s, ≥ 0). Both (B,) float64.
+
+    With ``cfg``, a box heading more than ``same_direction_deg`` away from the target
+    (crossing, turning, oncoming: at a junction the straight corridor meets them all)
+    counts only when it is imminent, within speed · ``imminent_s`` + 5 m."""
     ego = ts.agent_vectors[:, 0, :, :2]  # (B, 4, 2) corners, axis-aligned in its frame
     half_len = np.abs(ego[..., 0]).max(-1)
     half_wid = np.abs(ego[..., 1]).max(-1) + corridor_m
@@ -61,7 +72,15 @@ def leader_ahead(ts: TokenSet, corridor_m: float) -> tuple[np.ndarray, np.ndarra
     y_lo, y_hi = corners[..., 1].min(-1), corners[..., 1].max(-1)
     in_lane = (y_hi > -half_wid[:, None]) & (y_lo < half_wid[:, None])
     ahead = ts.agent_mask[:, 1:] & in_lane & (x_hi > 0.0)
-    gap = np.where(ahead, np.maximum(x_lo - half_len[:, None], 0.0), np.inf)
+    gap = np.maximum(x_lo - half_len[:, None], 0.0)
+    if cfg is not None:  # edge 0 runs front-left → rear-left: minus its direction = heading
+        edge = ts.agent_vectors[:, 1:, 0].astype(np.float64)  # (B, K, 4)
+        cos = -(edge[..., 2] - edge[..., 0]) / np.maximum(
+            np.hypot(edge[..., 2] - edge[..., 0], edge[..., 3] - edge[..., 1]), 1e-9)
+        v = np.maximum(ts.agent_velocity[:, 0, 0].astype(np.float64), 0.0)
+        near = gap <= (v * cfg.imminent_s + 5.0)[:, None]
+        ahead &= (cos >= np.cos(np.radians(cfg.same_direction_deg))) | near
+    gap = np.where(ahead, gap, np.inf)
     k = gap.argmin(-1)
     rows = np.arange(len(k))
     v_lead = np.maximum(ts.agent_velocity[rows, 1 + k, 0].astype(np.float64), 0.0)
@@ -87,7 +106,7 @@ def guard_logits(logits: torch.Tensor, ts: TokenSet, cfg: GuardConfig,
     ``leaders``: more (gap (B,) m, speed (B,) m/s) leaders known by other means — in SUMO,
     the leader along the vehicle's lanes beyond the tokens' 50 m; the slower safe speed
     of the two rules."""
-    gap, v_lead = leader_ahead(ts, cfg.corridor_m)
+    gap, v_lead = leader_ahead(ts, cfg.corridor_m, cfg)
     v_safe = safe_speed(gap, v_lead, cfg)
     if leaders is not None:
         v_safe = np.minimum(v_safe, safe_speed(*leaders, cfg))

@@ -141,3 +141,18 @@ def test_the_guard_in_sumo_stops_a_driven_car_behind_a_stopped_one():
         assert 0.0 < gap < 30.0 and sim.vehicle.getSpeed("follower") < 0.5
     finally:
         sim.close()
+
+
+def test_crossing_traffic_counts_only_when_imminent():
+    cfg = GuardConfig()
+    far = _world([[0, 0], [40, 0]], [0, np.pi / 2], [15, 8])  # crossing 40 m ahead
+    gap, _ = leader_ahead(_tokens(far), 0.3)
+    assert 30.0 < gap[0] < 40.0  # without the filter: an obstacle
+    gap, _ = leader_ahead(_tokens(far), 0.3, cfg)
+    assert np.isinf(gap[0])  # beyond 15 m/s · 1 s + 5 m: ignored
+    near = _world([[0, 0], [15, 0]], [0, np.pi / 2], [15, 8])  # crossing 15 m ahead
+    gap, _ = leader_ahead(_tokens(near), 0.3, cfg)
+    assert gap[0] < 15.0
+    same = _world([[0, 0], [40, 0]], [0, 0.3], [15, 8])  # a leader, slightly turned
+    gap, _ = leader_ahead(_tokens(same), 0.3, cfg)
+    assert 34.0 < gap[0] < 36.0
