@@ -53,13 +53,14 @@ def nucleus_mask(probs: torch.Tensor, p: float) -> torch.Tensor:
     """Which entries of each row of ``probs`` (B, A) are in its nucleus (B, A) bool: the
     most likely entries down to the first one at which their mass reaches p (entries
     tied with that one are kept too; zero-probability entries never are)."""
+    possible = (probs > 0) | (probs == probs.amax(-1, keepdim=True))  # ≥ 1 per row
     if p >= 1.0:  # all of it (a float cumulative sum may not reach 1 exactly)
-        return (probs > 0) | (probs == probs.amax(-1, keepdim=True))
+        return possible
     desc = _ascending(probs).flip(-1)
     cum = desc.cumsum(-1)
     n = ((cum - desc) < p * cum[:, -1:]).sum(-1, keepdim=True).clamp_min(1)  # (B, 1)
     threshold = desc.gather(-1, n - 1)
-    return (probs >= threshold) & ((probs > 0) | (probs == probs.amax(-1, keepdim=True)))
+    return (probs >= threshold) & possible
 
 
 def top_p_filter(logits: torch.Tensor, p: float) -> torch.Tensor:

@@ -171,9 +171,10 @@ def _in_child(fn, *args):
     try:
         status, value = parent.recv()
     except EOFError:
-        proc.join()
-        status, value = "error", f"the SUMO process died (exit code {proc.exitcode})"
+        status, value = "died", None
     proc.join()
+    if status == "died":
+        status, value = "error", f"the SUMO process died (exit code {proc.exitcode})"
     if status != "ok":
         raise RuntimeError(f"SUMO run of {Path(args[1]).name} failed: {value}")
     return value
