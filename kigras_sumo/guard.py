@@ -4,7 +4,9 @@ The learned model proposes, the guard disposes: before sampling, every action wh
 acceleration would take the vehicle above the speed from which it can still stop behind
 what is ahead of it (SUMO's Krauss safe speed,
 ``v_safe = −b·τ + √((b·τ)² + v_lead² + 2·b·(gap − min_gap))``) is removed; when nothing
-is left, the strongest braking remains. Lateral choices are untouched.
+is left, the strongest braking remains. Its lateral half, route keeping
+(``keep_route``, :mod:`kigras_sumo.route_guard`), removes the yaw rates that would take
+the front bumper off the vehicle's route within 1.5 s.
 
 "What is ahead" is read from the very token set the model sees (its frame, its agents,
 within its 50 m — at 19 m/s a stopped car 50 m ahead is about the last one it can still
@@ -31,6 +33,7 @@ import torch
 
 from kigras_sumo.actions import ActionVocab
 from kigras_sumo.constants import DT_MODEL
+from kigras_sumo.route_guard import curve_speed, off_route
 from kigras_sumo.tokens import TokenSet
 
 
@@ -46,6 +49,13 @@ class GuardConfig:
     corridor_m: float = 0.3
     same_direction_deg: float = 45.0  # boxes heading further away than this from ours …
     imminent_s: float = 1.0  # … count only within speed · imminent_s + 5 m (crossing)
+    keep_route: bool = True  # route keeping (kigras_sumo.route_guard): the lateral half
+    route_margin_m: float = 1.6  # front bumper within this of a route centre line …
+    route_heading_deg: float = 60.0  # … running within this of the vehicle's heading …
+    route_horizon_s: float = 1.5  # … at every 0.5 s while the yaw rate is held this long
+    route_tolerance_m: float = 0.1  # off the route already: the least-violating yaw rates
+    curve_lateral_accel: float = 3.0  # bends of the route taken at most this, m/s² …
+    curve_decel: float = 2.0  # … slowing for them at most this, m/s² (keep_route only)
 
     def __post_init__(self) -> None:
         if not (self.decel > 0 and self.reaction_s > 0 and self.min_gap >= 0
@@ -53,6 +63,11 @@ class GuardConfig:
                 and self.imminent_s >= 0):
             raise ValueError("GuardConfig: decel, reaction_s > 0; min_gap, corridor_m, "
                              "imminent_s ≥ 0; 0 ≤ same_direction_deg ≤ 180")
+        if not (self.route_margin_m > 0 and 0 < self.route_heading_deg <= 180
+                and self.route_horizon_s >= DT_MODEL and self.route_tolerance_m >= 0
+                and self.curve_lateral_accel > 0 and self.curve_decel > 0):
+            raise ValueError("GuardConfig: route_margin_m > 0, 0 < route_heading_deg ≤ 180, "
+                             f"route_horizon_s ≥ {DT_MODEL}, route_tolerance_m ≥ 0, curve_* > 0")
 
 
 def leader_ahead(ts: TokenSet, corridor_m: float, cfg: GuardConfig | None = None
@@ -110,6 +125,8 @@ def guard_logits(logits: torch.Tensor, ts: TokenSet, cfg: GuardConfig,
     v_safe = safe_speed(gap, v_lead, cfg)
     if leaders is not None:
         v_safe = np.minimum(v_safe, safe_speed(*leaders, cfg))
+    if cfg.keep_route:
+        v_safe = np.minimum(v_safe, curve_speed(ts, cfg.curve_lateral_accel, cfg.curve_decel))
     v = ts.agent_velocity[:, 0, 0].astype(np.float64)
     a_max = (v_safe - v) / DT_MODEL  # (B,) m/s², inf = free road
     accel = torch.as_tensor(vocab.accel_values, dtype=logits.dtype, device=logits.device)
@@ -117,5 +134,9 @@ def guard_logits(logits: torch.Tensor, ts: TokenSet, cfg: GuardConfig,
     unsafe = accel[None] > torch.as_tensor(a_max, dtype=logits.dtype,
                                            device=logits.device)[:, None]
     unsafe &= accel[None] > accel.min()  # the strongest braking always remains
+    if cfg.keep_route:  # never every yaw rate: some column of the strongest braking remains
+        lateral = off_route(ts, vocab.yaw_rate_values, cfg.route_margin_m,
+                            cfg.route_heading_deg, cfg.route_horizon_s, cfg.route_tolerance_m)
+        unsafe |= lateral.to(logits.device).repeat(1, vocab.num_accel)
     removed = (torch.softmax(logits.float(), -1) * unsafe).sum(-1)
     return logits.masked_fill(unsafe, float("-inf")), removed

@@ -57,11 +57,14 @@ def test_safe_speed_is_krauss_and_lets_a_stopped_follower_wait():
     assert v[1] == pytest.approx(0.0) and np.isinf(v[2])
 
 
+SPEED_ONLY = GuardConfig(keep_route=False)  # the longitudinal half alone
+
+
 def test_unsafe_accelerations_are_masked_and_the_strongest_braking_remains():
     world = _world([[0, 0], [24.5, 0]], [0, 0], [15, 0])  # needs hard braking
     ts = _tokens(world)
     logits = torch.zeros(1, len(VOCAB))
-    guarded, removed = guard_logits(logits, ts, GuardConfig())
+    guarded, removed = guard_logits(logits, ts, SPEED_ONLY)
     v_safe = safe_speed(np.array([20.0]), np.array([0.0]), GuardConfig())[0]
     a_max = (v_safe - 15.0) / 0.5
     accel = np.repeat(VOCAB.accel_values, VOCAB.num_yaw_rate)
@@ -69,10 +72,10 @@ def test_unsafe_accelerations_are_masked_and_the_strongest_braking_remains():
     np.testing.assert_array_equal(allowed, (accel <= a_max + 1e-5) | (accel == accel.min()))
     assert removed[0] == pytest.approx(1 - allowed.mean(), abs=1e-5)
     wall = _world([[0, 0], [5.0, 0]], [0, 0], [15, 0])  # too late to stop: brake fully
-    guarded, _ = guard_logits(logits, _tokens(wall), GuardConfig())
+    guarded, _ = guard_logits(logits, _tokens(wall), SPEED_ONLY)
     assert set(accel[torch.isfinite(guarded[0]).numpy()]) == {accel.min()}
     free = _world([[0, 0]], [0], [15])
-    guarded, removed = guard_logits(logits, _tokens(free), GuardConfig())
+    guarded, removed = guard_logits(logits, _tokens(free), SPEED_ONLY)
     assert torch.isfinite(guarded).all() and removed[0] == 0
 
 
@@ -156,3 +159,42 @@ def test_crossing_traffic_counts_only_when_imminent():
     same = _world([[0, 0], [40, 0]], [0, 0.3], [15, 8])  # a leader, slightly turned
     gap, _ = leader_ahead(_tokens(same), 0.3, cfg)
     assert 34.0 < gap[0] < 36.0
+
+
+def test_signals_that_say_stop_are_stopped_leaders_in_sumo():
+    from kigras_sumo.sumo.world import _stop_line
+
+    assert _stop_line([("C", 3, 40.0, "r")], 15.0, 4.5) == 40.0
+    assert np.isinf(_stop_line([("C", 3, 40.0, "G")], 15.0, 4.5))
+    assert _stop_line([("C", 3, 60.0, "y")], 15.0, 4.5) == 60.0  # 50 m needed at 2.25 m/s²
+    assert np.isinf(_stop_line([("C", 3, 30.0, "y")], 15.0, 4.5))  # too late: go on
+    assert np.isinf(_stop_line([], 15.0, 4.5))
+
+
+def test_the_guard_in_sumo_waits_at_a_red_light():
+    import libsumo as sim
+
+    from kigras_sumo.sumo.controller import attach
+    from kigras_sumo.sumo.run import COLLISIONS
+
+    sim.start(["sumo", "-n", str(ROOT / "networks/intersection/intersection.net.xml"),
+               "--step-length", "0.1", "--no-step-log", "true", "--no-warnings", "true",
+               *COLLISIONS])
+    ctl = None
+    try:
+        links = len(sim.trafficlight.getRedYellowGreenState("C"))
+        sim.trafficlight.setRedYellowGreenState("C", "r" * links)  # red for ever
+        sim.route.add("r", ["EC", "CW"])
+        sim.vehicle.add("car", "r", departPos="60", departSpeed="10", departLane="1")
+        ctl = attach(sim, _full_throttle_model(), ids="car", guard=GuardConfig(),
+                     sampling=GREEDY)
+        for _ in range(300):
+            sim.simulationStep()
+        assert "car" in ctl.driven and sim.vehicle.getRoadID("car") == "EC"
+        to_line = sim.lane.getLength("EC_1") - sim.vehicle.getLanePosition("car")
+        assert 0.0 < to_line < 10.0 and sim.vehicle.getSpeed("car") < 0.5
+    finally:
+        if ctl is not None:
+            ctl.detach()  # libsumo keeps listeners across close() and start()
+        sim.simulationStep()
+        sim.close()

@@ -3,9 +3,9 @@
     python tools/probe_context.py --shards DIR [DIR …] [--model PATH] [--out F]
 
 Teacher-forced validation cross-entropy (the training metric) with everything, then with
-the other agents removed, with the map removed, and with every previous action replaced
-by the start token (no U-embedding information). A part the model relies on costs CE when
-it is removed; one it ignores costs nothing. Prints JSON.
+the other agents removed, with the map removed, with the on-route flags cleared, and with
+every previous action replaced by the start token (no U-embedding information). A part the
+model relies on costs CE when it is removed; one it ignores costs nothing. Prints JSON.
 """
 
 from __future__ import annotations
@@ -29,6 +29,7 @@ def ablate(model, data: ShardSet) -> dict[str, dict[str, float]]:
     tok, out = data.tokens, {}
     cuts = {"full": None, "no_other_agents": (tok.agent_mask, (slice(None), slice(1, None))),
             "no_map": (tok.map_mask, (slice(None),)),
+            "no_route": (tok.map_on_route, (slice(None),)),
             "no_previous_action": (data.prev, (slice(None),))}
     for name, cut in cuts.items():
         saved = None

@@ -264,7 +264,8 @@ class KigrasController:
             logits = self.cache.step(self.model, h, slots)
             if self.guard is not None:
                 logits, removed = guard_logits(logits, ts, self.guard, self.vocab,
-                                               lane_leaders(self.sim, vids, world, index))
+                                               lane_leaders(self.sim, vids, world, index,
+                                                            decel=self.guard.decel))
                 self.counters.guarded += int((removed >= 0.01).sum())
             act = sample(logits, self.sampling, self._gen)
         self.prev[slots] = act

@@ -86,11 +86,19 @@ def lanes_of_route(net: SumoNetwork, edges: list[str]) -> np.ndarray:
     return np.array(sorted(set(rows)), dtype=np.int64)
 
 
+STOP_STATES = "rRu"  # SUMO link states a vehicle stops for (red, red-yellow) …
+YELLOW_STATES = "yY"  # … and yellow, when it can still stop comfortably
+
+
 def lane_leaders(sim, vids: list[str], world: WorldState, index: dict[str, int],
-                 lookahead_m: float = 200.0) -> tuple[np.ndarray, np.ndarray]:
+                 lookahead_m: float = 200.0, decel: float = 4.5
+                 ) -> tuple[np.ndarray, np.ndarray]:
     """Bumper-to-bumper gap (m) and speed (m/s, from ``world`` at rows ``index``) of each
     vehicle's leader along its lanes — SUMO's getLeader, whose distance excludes the
-    follower's minGap —; inf / 0 where there is none within ``lookahead_m``."""
+    follower's minGap —; inf / 0 where there is none within ``lookahead_m``.
+
+    A red signal ahead (getNextTLS) is a stopped leader at its stop line; so is a yellow
+    one the vehicle can still stop for at half of ``decel`` (m/s²)."""
     gap, speed = np.full(len(vids), np.inf), np.zeros(len(vids))
     for k, v in enumerate(vids):
         try:
@@ -99,6 +107,18 @@ def lane_leaders(sim, vids: list[str], world: WorldState, index: dict[str, int],
                 gap[k] = max(got[1] + sim.vehicle.getMinGap(v), 0.0)
                 j = index.get(got[0])
                 speed[k] = world.speed[j] if j is not None else 0.0
+            red = _stop_line(sim.vehicle.getNextTLS(v), float(world.speed[index[v]]), decel)
+            if red < gap[k]:
+                gap[k], speed[k] = red, 0.0
         except Exception:  # noqa: BLE001 - no lane leader known for this one
             continue
     return gap, speed
+
+
+def _stop_line(tls: list, v: float, decel: float) -> float:
+    """Distance (m) to the first signal ahead that says stop (inf if none): red, or yellow
+    while the vehicle can still stop before it at decel / 2."""
+    for _, _, dist, state in tls[:1]:
+        if state in STOP_STATES or (state in YELLOW_STATES and dist >= v * v / decel):
+            return max(float(dist), 0.0)
+    return np.inf

@@ -1,0 +1,134 @@
+"""Route keeping, the guard's lateral half: yaw rates that would leave the route are masked.
+
+Measured first (2026-12-13, intersection, 5 min, no guard): 24 of 42 driven vehicles
+left the road, most of them turning the wrong way or drifting off in the junction; with
+the safe-speed guard alone the vehicles that had wandered into the junction at odd angles
+then stood there and gridlocked it. The model reads the on-route flags (clearing them
+costs +0.25 nats at the intersection, ``tools/probe_context.py``) but not well enough.
+
+The rule, on the very token set the model sees: hold a candidate yaw rate ω (and today's
+speed) for ``horizon_s``; at each checkpoint (every 0.5 s) the front bumper — SUMO's
+reference point, the one it maps to a lane — must lie within ``route_margin_m`` of a
+centre line of the vehicle's route (``map_on_route``) that runs within
+``route_heading_deg`` of its heading there. A checkpoint beyond the farthest route point
+in the tokens is not checked (the route's end, the tokens' 50 m). A yaw rate's violation
+is the worst checkpoint's distance beyond the margin; the allowed yaw rates are those
+without violation, or, when every one violates (the vehicle is off its route already),
+those within ``tolerance_m`` of the least violation — so the guard steers back. A target
+without route pieces in its tokens is left alone.
+
+Costs B · 63 yaw rates · checkpoints · route segments distances, in torch.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import torch
+
+from kigras_sumo.constants import DT_MODEL
+from kigras_sumo.tokens import TokenSet
+from kigras_sumo.types import MapType
+
+NO_MATCH = 1e3  # violation (m) of a checkpoint without any same-direction route segment
+
+
+def route_segments(ts: TokenSet, reach: np.ndarray) -> tuple[torch.Tensor, torch.Tensor,
+                                                               torch.Tensor]:
+    """The on-route centre-line vectors of each target within ``reach`` (B,) m of it,
+    compacted: start points (B, S, 2), direction vectors (B, S, 2), mask (B, S); frames
+    are the targets' own (m)."""
+    b, m, v, _ = ts.map_vectors.shape
+    seg = ts.map_vectors.reshape(b, m * v, 4)
+    keep = (ts.vector_mask & (ts.map_on_route & (ts.map_type == MapType.LANE_CENTRE))[..., None]
+            ).reshape(b, m * v)
+    near = np.minimum(np.hypot(seg[..., 0], seg[..., 1]), np.hypot(seg[..., 2], seg[..., 3]))
+    keep &= near <= reach[:, None]
+    s = max(int(keep.sum(1).max(initial=0)), 1)
+    order = np.argsort(~keep, axis=1, kind="stable")[:, :s]
+    seg = torch.from_numpy(np.take_along_axis(seg, order[..., None], 1).astype(np.float32))
+    mask = torch.from_numpy(np.take_along_axis(keep, order, 1))
+    return seg[..., :2], seg[..., 2:] - seg[..., :2], mask
+
+
+def arc_checkpoints(speed: np.ndarray, half_length: np.ndarray, yaw_rates: np.ndarray,
+                    horizon_s: float) -> tuple[torch.Tensor, torch.Tensor]:
+    """Front-bumper positions (B, J, K, 2) m and headings (B, J, K) rad, in each target's
+    frame, after holding each of the J yaw rates (rad/s) at constant ``speed`` (B,) m/s
+    for k · 0.5 s, k = 1 … K (K = horizon / 0.5 s)."""
+    t = torch.arange(1, max(round(horizon_s / DT_MODEL), 1) + 1, dtype=torch.float64) * DT_MODEL
+    w = torch.as_tensor(yaw_rates, dtype=torch.float64)[None, :, None]  # (1, J, 1)
+    v = torch.as_tensor(speed, dtype=torch.float64)[:, None, None]  # (B, 1, 1)
+    head = w * t  # (1, J, K)
+    small = w.abs() < 1e-6
+    safe = torch.where(small, torch.ones_like(w), w)
+    x = torch.where(small, v * t, v * torch.sin(head) / safe)
+    y = torch.where(small, 0.5 * v * w * t * t, v * (1 - torch.cos(head)) / safe)
+    h = torch.as_tensor(half_length, dtype=torch.float64)[:, None, None]
+    x, y = x + h * torch.cos(head), y + h * torch.sin(head)
+    return torch.stack([x, y], -1).float(), head.expand(x.shape).float()
+
+
+def route_violation(ts: TokenSet, yaw_rates: np.ndarray, margin_m: float, heading_deg: float,
+                    horizon_s: float) -> tuple[torch.Tensor, torch.Tensor]:
+    """Per target and yaw rate: how far (m) the worst checkpoint lies beyond ``margin_m``
+    of a same-direction route centre line, (B, J) float32 ≥ 0; and whether the target has
+    any route segment in its tokens, (B,) bool."""
+    ego = ts.agent_vectors[:, 0, :, :2]
+    half_len = np.abs(ego[..., 0]).max(-1).astype(np.float64)
+    speed = np.maximum(ts.agent_velocity[:, 0, 0].astype(np.float64), 0.0)
+    reach = speed * horizon_s + half_len + margin_m + 5.0
+    start, direction, mask = route_segments(ts, reach)
+    points, heads = arc_checkpoints(speed, half_len, yaw_rates, horizon_s)
+    b, j, k, _ = points.shape
+    p = points.reshape(b, j * k, 1, 2)
+    a, d = start[:, None], direction[:, None]  # (B, 1, S, 2)
+    len2 = (d * d).sum(-1).clamp_min(1e-9)
+    u = (((p - a) * d).sum(-1) / len2).clamp(0.0, 1.0)  # (B, JK, S)
+    dist = (p - a - u[..., None] * d).norm(dim=-1)
+    seg_head = torch.atan2(d[..., 1], d[..., 0])  # (B, 1, S)
+    turn = torch.remainder(heads.reshape(b, j * k, 1) - seg_head + math.pi, 2 * math.pi) - math.pi
+    match = mask[:, None] & (turn.abs() <= math.radians(heading_deg))
+    over = torch.where(match, (dist - margin_m).clamp_min(0.0), torch.full_like(dist, NO_MATCH))
+    worst = over.min(-1).values  # (B, JK)
+    ends = torch.cat([start, start + direction], 1).norm(dim=-1)  # (B, 2S)
+    coverage = torch.where(torch.cat([mask, mask], 1), ends, torch.zeros_like(ends)).amax(1)
+    beyond = p[:, :, 0].norm(dim=-1) > coverage[:, None]  # past the route's end in the tokens
+    worst = torch.where(beyond, torch.zeros_like(worst), worst)
+    return worst.reshape(b, j, k).amax(-1), mask.any(1)
+
+
+def off_route(ts: TokenSet, yaw_rates: np.ndarray, margin_m: float, heading_deg: float,
+              horizon_s: float, tolerance_m: float) -> torch.Tensor:
+    """(B, J) bool: the yaw rates route keeping removes (never all of a target's)."""
+    viol, has_route = route_violation(ts, yaw_rates, margin_m, heading_deg, horizon_s)
+    best = viol.min(-1, keepdim=True).values
+    allowed = viol <= torch.where(best > 0, best + tolerance_m, torch.zeros_like(best))
+    return ~allowed & has_route[:, None]
+
+
+def curve_speed(ts: TokenSet, lateral_accel: float, decel: float) -> np.ndarray:
+    """The speed (B,) m/s from which each target can still slow, at ``decel`` m/s², to
+    take the sharpest bend of its route ahead at ``lateral_accel`` m/s² (inf if none).
+
+    A bend is the heading change between consecutive vectors of one on-route centre-line
+    piece over their mean length (κ, 1/m); it counts where the joint lies in front of the
+    target and the piece runs within 90° of its heading; its speed limit
+    √(lateral_accel / κ) is carried back over the distance d to it: √(v_c² + 2·decel·d).
+    Without it a car meeting a 6 m right turn at 11 m/s needs a yaw rate beyond the 1.5
+    rad/s the vocabulary has, and leaves its lane however the yaw rate is chosen."""
+    vec = ts.map_vectors.astype(np.float64)  # (B, M, V, 4)
+    dx, dy = vec[..., 2] - vec[..., 0], vec[..., 3] - vec[..., 1]
+    theta, length = np.arctan2(dy, dx), np.hypot(dx, dy)
+    route = (ts.map_on_route & (ts.map_type == MapType.LANE_CENTRE))[..., None]
+    pair = ts.vector_mask[..., :-1] & ts.vector_mask[..., 1:] & route
+    bend = np.abs(np.remainder(theta[..., 1:] - theta[..., :-1] + np.pi, 2 * np.pi) - np.pi)
+    kappa = bend / np.maximum(0.5 * (length[..., 1:] + length[..., :-1]), 1e-3)
+    jx, jy = vec[..., :-1, 2], vec[..., :-1, 3]  # the joints, in each target's frame
+    ahead = pair & (jx > 0.0) & (np.cos(theta[..., :-1]) > 0.0) & (kappa > 1e-4)
+    half_len = np.abs(ts.agent_vectors[:, 0, :, 0]).max(-1).astype(np.float64)
+    dist = np.maximum(np.hypot(jx, jy) - half_len[:, None, None], 0.0)
+    with np.errstate(divide="ignore"):
+        limit = np.sqrt(lateral_accel / np.where(ahead, kappa, 0.0) + 2.0 * decel * dist)
+    return np.where(ahead, limit, np.inf).reshape(len(vec), -1).min(-1, initial=np.inf)

@@ -1,0 +1,169 @@
+"""Route keeping (the guard's lateral half): exact masks, steering back, closed loop, SUMO."""
+
+from dataclasses import replace
+from pathlib import Path
+
+import numpy as np
+import torch
+
+from kigras_sumo.actions import ActionVocab
+from kigras_sumo.data.carfollowing import LANE_WIDTH, FollowingPair, pair_scene
+from kigras_sumo.guard import GuardConfig, guard_logits
+from kigras_sumo.model import KigrasModel, ModelConfig
+from kigras_sumo.rollout import RolloutConfig, rollout
+from kigras_sumo.route_guard import off_route
+from kigras_sumo.sampling import SamplingConfig
+from kigras_sumo.tokens import StaticMap, WorldState, build_tokens
+from kigras_sumo.types import AgentType
+
+ROOT = Path(__file__).resolve().parents[1]
+VOCAB = ActionVocab()
+W = VOCAB.yaw_rate_values
+CFG = GuardConfig()
+GREEDY = SamplingConfig(mode="greedy")
+
+
+def _scene():
+    return pair_scene(FollowingPair("p", np.zeros(3), np.zeros(3), np.full(3, 500.0),
+                                    np.zeros(3), 4.5, 1.8, 4.5, 1.8))
+
+
+def _tokens(y: float, speed: float, route=(False, True, False)):
+    """Ego on the straight three-lane road (centres y = −3.7, 0, 3.7) at lateral y, heading
+    +x; its route: the lanes flagged in ``route`` (default the middle one)."""
+    scene = _scene()
+    world = WorldState(xy=np.array([[0.0, y]]), yaw=np.zeros(1), speed=np.array([speed]),
+                       length=np.array([4.5]), width=np.array([1.8]),
+                       agent_type=np.array([AgentType.VEHICLE], np.int8), valid=np.ones(1, bool))
+    return build_tokens(world, np.array([0]), StaticMap.build(scene.roadmap),
+                        scene.signals[:, 0], np.array([route]))
+
+
+def _mask(ts):
+    return off_route(ts, W, CFG.route_margin_m, CFG.route_heading_deg, CFG.route_horizon_s,
+                     CFG.route_tolerance_m)[0].numpy()
+
+
+def test_yaw_rates_whose_arc_leaves_the_route_lane_are_removed():
+    v, h = 15.0, 2.25
+    t = np.array([0.5, 1.0, 1.5])[None]
+    w = np.where(np.abs(W) < 1e-6, 1e-9, W)[:, None]
+    y = v * (1 - np.cos(w * t)) / w + h * np.sin(w * t)  # front bumper's lateral offset
+    turned = np.abs(w * t).max(1) > np.radians(CFG.route_heading_deg)
+    expected = (np.abs(y).max(1) > CFG.route_margin_m) | turned
+    np.testing.assert_array_equal(_mask(_tokens(0.0, v)), expected)
+    assert not expected[len(W) // 2] and expected.sum() > len(W) // 2  # a band around 0
+
+
+def test_off_the_route_already_it_steers_back_and_never_loses_every_choice():
+    removed = _mask(_tokens(LANE_WIDTH, 10.0))  # in the left lane; the route is the middle
+    assert 0 < removed.sum() < len(W)
+    assert (W[~removed] < 0).all()  # only rightward yaw rates remain: back to the route
+    on_route_too = _mask(_tokens(LANE_WIDTH, 10.0, route=(False, True, True)))
+    assert not on_route_too[len(W) // 2]  # both lanes on the route: going straight is fine
+
+
+def test_without_route_pieces_nothing_is_removed():
+    assert not _mask(_tokens(0.0, 15.0, route=(False, False, False))).any()
+
+
+def test_the_guard_masks_every_acceleration_of_a_removed_yaw_rate():
+    ts = _tokens(0.0, 15.0)
+    guarded, removed = guard_logits(torch.zeros(1, len(VOCAB)), ts, CFG)
+    grid = torch.isfinite(guarded[0]).reshape(VOCAB.num_accel, VOCAB.num_yaw_rate).numpy()
+    np.testing.assert_array_equal(grid, np.broadcast_to(~_mask(ts), grid.shape))
+    assert 0 < removed[0] < 1
+
+
+def _steering_model(yaw_rate: float, accel: float = 0.0):
+    """A tiny model whose greedy action is (accel, yaw_rate) and which prefers yaw rates
+    near it (its logits fall with the distance to both)."""
+    torch.manual_seed(0)
+    model = KigrasModel(ModelConfig(d_model=16, heads=2, fusion_layers=1, temporal_layers=1,
+                                    max_steps=6)).eval()
+    u = VOCAB.decode(np.arange(len(VOCAB)))
+    with torch.no_grad():
+        model.head.weight.zero_()
+        model.head.bias.copy_(torch.as_tensor(-20.0 * np.abs(u[:, 0] - accel)
+                                              - 50.0 * np.abs(u[:, 1] - yaw_rate)))
+    return model
+
+
+def test_a_guarded_rollout_keeps_a_drifting_model_on_its_road():
+    t = 120
+    pair = FollowingPair("drift", np.arange(t) * 0.1, np.full(t, 12.0), np.full(t, 900.0),
+                         np.zeros(t), 4.5, 1.8, 4.5, 1.8)
+    pair.follower_pos[:] = 12.0 * np.arange(t) * 0.1
+    scene = pair_scene(pair)
+    static = StaticMap.build(scene.roadmap)
+    cfg = RolloutConfig(num_rollouts=1, current=10, history_smoothing_s=0.0, sampling=GREEDY)
+    model = _steering_model(0.15)  # a steady left drift
+    free = rollout(model, scene, static, cfg, np.array([0]))
+    kept = rollout(model, scene, static, replace(cfg, guard=CFG), np.array([0]))
+    edge = 1.5 * LANE_WIDTH  # the road's left edge (all three lanes are its route)
+    assert free.states[:, 0, :, 1].max() > edge + 5.0
+    assert np.abs(kept.states[:, 0, :, 1]).max() < edge
+
+
+def _turn(guard):
+    """Drive one vehicle straight-minded into a left turn (E→C→S) at the signalised
+    intersection; returns the controller's release counts."""
+    import libsumo as sim
+
+    from kigras_sumo.sumo.controller import attach
+    from kigras_sumo.sumo.run import COLLISIONS
+
+    sim.start(["sumo", "-n", str(ROOT / "networks/intersection/intersection.net.xml"),
+               "--step-length", "0.1", "--no-step-log", "true", "--no-warnings", "true",
+               *COLLISIONS])
+    ctl = None
+    try:
+        sim.trafficlight.setProgram("C", "off")  # no red light to wait at
+        sim.route.add("r", ["EC", "CS"])
+        sim.vehicle.add("car", "r", departPos="120", departSpeed="8", departLane="1")
+        ctl = attach(sim, _steering_model(0.0), ids="car", guard=guard, sampling=GREEDY)
+        for _ in range(300):
+            sim.simulationStep()
+            if "car" not in ctl.driven and ctl.counters.driven:
+                break
+        return dict(ctl.counters.releases)
+    finally:
+        if ctl is not None:
+            ctl.detach()  # libsumo keeps listeners across close() and start()
+        sim.simulationStep()
+        sim.close()
+
+
+def test_in_sumo_route_keeping_takes_a_straight_minded_car_round_its_turn():
+    assert _turn(replace(CFG, keep_route=False)).get("lost_lane", 0) == 1  # goes straight
+    assert _turn(CFG) == {"route_end": 1}
+
+
+def _bend_tokens(speed: float, radius: float | None):
+    """Ego at the origin heading +x on a one-lane route: 30 m straight, then (radius
+    given) a quarter circle to the right."""
+    from kigras_sumo.types import MapType, RoadMap
+
+    line = [np.array([[-20.0, 0.0], [30.0, 0.0]])]
+    if radius is not None:
+        phi = np.linspace(0.0, np.pi / 2, 40)
+        line.append(np.stack([30.0 + radius * np.sin(phi), -radius * (1 - np.cos(phi))], -1))
+    roadmap = RoadMap.from_polylines([np.concatenate(line)], [int(MapType.LANE_CENTRE)], [0],
+                                     ["bend"])
+    world = WorldState(xy=np.zeros((1, 2)), yaw=np.zeros(1), speed=np.array([speed]),
+                       length=np.array([4.5]), width=np.array([1.8]),
+                       agent_type=np.array([AgentType.VEHICLE], np.int8), valid=np.ones(1, bool))
+    return build_tokens(world, np.array([0]), StaticMap.build(roadmap), np.zeros(1, np.int8),
+                        np.ones((1, 1), bool))
+
+
+def test_bends_ahead_cap_the_speed_so_that_the_car_can_take_them():
+    from kigras_sumo.route_guard import curve_speed
+
+    cap = curve_speed(_bend_tokens(12.0, 6.0), CFG.curve_lateral_accel, CFG.curve_decel)[0]
+    # 3 m/s² in a 6 m bend (4.2 m/s), carried back over the ≈ 27.75 m to it at 2 m/s²
+    assert abs(cap - np.sqrt(3.0 * 6.0 + 2 * 2.0 * 27.75)) < 0.6
+    assert np.isinf(curve_speed(_bend_tokens(12.0, None), 3.0, 2.0)[0])
+    guarded, _ = guard_logits(torch.zeros(1, len(VOCAB)), _bend_tokens(14.0, 6.0), CFG)
+    allowed = torch.isfinite(guarded[0]).reshape(VOCAB.num_accel, -1).any(1).numpy()
+    assert VOCAB.accel_values[allowed].max() < 0  # 14 m/s: slow down now
