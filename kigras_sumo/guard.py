@@ -6,7 +6,9 @@ what is ahead of it (SUMO's Krauss safe speed,
 ``v_safe = −b·τ + √((b·τ)² + v_lead² + 2·b·(gap − min_gap))``) is removed; when nothing
 is left, the strongest braking remains. Its lateral half, route keeping
 (``keep_route``, :mod:`kigras_sumo.route_guard`), removes the yaw rates that would take
-the front bumper off the vehicle's route within 1.5 s.
+the front bumper off the vehicle's route within 1.5 s and caps the speed before bends.
+A vehicle standing (< 0.5 m/s) where it could go (safe speed ≥ 3 m/s) is made to go: the
+model's standing-predicts-standing habit otherwise leaves it there (``restart_*``).
 
 "What is ahead" is read from the very token set the model sees (its frame, its agents,
 within its 50 m — at 19 m/s a stopped car 50 m ahead is about the last one it can still
@@ -34,6 +36,7 @@ import torch
 from kigras_sumo.actions import ActionVocab
 from kigras_sumo.constants import DT_MODEL
 from kigras_sumo.route_guard import curve_speed, off_route
+from kigras_sumo.side_guard import steering_conflicts
 from kigras_sumo.tokens import TokenSet
 
 
@@ -56,6 +59,11 @@ class GuardConfig:
     route_tolerance_m: float = 0.1  # off the route already: the least-violating yaw rates
     curve_lateral_accel: float = 3.0  # bends of the route taken at most this, m/s² …
     curve_decel: float = 2.0  # … slowing for them at most this, m/s² (keep_route only)
+    steer_clear: bool = True  # no yaw rate that meets another box within 1 s …
+    steer_margin_m: float = 0.2  # … closer than this (kigras_sumo.side_guard)
+    min_turn_radius_m: float = 4.5  # no yaw rate above speed / this (no turning on the spot)
+    restart_below: float = 0.5  # standing (below this, m/s) where it could go at …
+    restart_clear: float = 3.0  # … this safe speed (m/s) or more: no braking or waiting
 
     def __post_init__(self) -> None:
         if not (self.decel > 0 and self.reaction_s > 0 and self.min_gap >= 0
@@ -65,9 +73,12 @@ class GuardConfig:
                              "imminent_s ≥ 0; 0 ≤ same_direction_deg ≤ 180")
         if not (self.route_margin_m > 0 and 0 < self.route_heading_deg <= 180
                 and self.route_horizon_s >= DT_MODEL and self.route_tolerance_m >= 0
-                and self.curve_lateral_accel > 0 and self.curve_decel > 0):
+                and self.curve_lateral_accel > 0 and self.curve_decel > 0
+                and self.restart_below >= 0 and self.restart_clear > 0
+                and self.min_turn_radius_m >= 0):
             raise ValueError("GuardConfig: route_margin_m > 0, 0 < route_heading_deg ≤ 180, "
-                             f"route_horizon_s ≥ {DT_MODEL}, route_tolerance_m ≥ 0, curve_* > 0")
+                             f"route_horizon_s ≥ {DT_MODEL}, route_tolerance_m ≥ 0, curve_* > 0, "
+                             "restart_below ≥ 0, restart_clear > 0, min_turn_radius_m ≥ 0")
 
 
 def leader_ahead(ts: TokenSet, corridor_m: float, cfg: GuardConfig | None = None
@@ -119,24 +130,67 @@ def guard_logits(logits: torch.Tensor, ts: TokenSet, cfg: GuardConfig,
     the model had put on them (0 where the guard left the choice alone).
 
     ``leaders``: more (gap (B,) m, speed (B,) m/s) leaders known by other means — in SUMO,
-    the leader along the vehicle's lanes beyond the tokens' 50 m; the slower safe speed
-    of the two rules."""
+    the leader along the vehicle's lanes beyond the tokens' 50 m, red lights, give-way
+    lines; the slower safe speed of the two rules."""
+    v = ts.agent_velocity[:, 0, 0].astype(np.float64)
+    unsafe = _longitudinal(ts, v, cfg, vocab, leaders).to(logits.device)
+    unsafe |= _turning_on_the_spot(v, cfg, vocab, logits.device)
+    lateral = _lateral(ts, cfg, vocab)
+    if lateral is not None:
+        unsafe |= lateral.to(logits.device).repeat(1, vocab.num_accel)
+    # rules that leave nothing (steering back needs a turn the speed does not allow):
+    # brake hard, straight on
+    stop = int(vocab.token(0, int(np.abs(vocab.yaw_rate_values).argmin())))
+    unsafe[:, stop] &= ~unsafe.all(-1)
+    removed = (torch.softmax(logits.float(), -1) * unsafe).sum(-1)
+    return logits.masked_fill(unsafe, float("-inf")), removed
+
+
+def _longitudinal(ts: TokenSet, v: np.ndarray, cfg: GuardConfig, vocab: ActionVocab,
+                  leaders: tuple[np.ndarray, np.ndarray] | None) -> torch.Tensor:
+    """(B, A) bool: accelerations above the safe speed (leaders, bends), and — standing
+    where it could go — the ones that keep it standing."""
     gap, v_lead = leader_ahead(ts, cfg.corridor_m, cfg)
     v_safe = safe_speed(gap, v_lead, cfg)
     if leaders is not None:
         v_safe = np.minimum(v_safe, safe_speed(*leaders, cfg))
     if cfg.keep_route:
         v_safe = np.minimum(v_safe, curve_speed(ts, cfg.curve_lateral_accel, cfg.curve_decel))
-    v = ts.agent_velocity[:, 0, 0].astype(np.float64)
-    a_max = (v_safe - v) / DT_MODEL  # (B,) m/s², inf = free road
-    accel = torch.as_tensor(vocab.accel_values, dtype=logits.dtype, device=logits.device)
-    accel = accel.repeat_interleave(vocab.num_yaw_rate)  # (A,) per action id
-    unsafe = accel[None] > torch.as_tensor(a_max, dtype=logits.dtype,
-                                           device=logits.device)[:, None]
+    a_max = torch.as_tensor((v_safe - v) / DT_MODEL)  # (B,) m/s², inf = free road
+    accel = torch.as_tensor(vocab.accel_values).repeat_interleave(vocab.num_yaw_rate)  # (A,)
+    unsafe = accel[None] > a_max[:, None]
     unsafe &= accel[None] > accel.min()  # the strongest braking always remains
-    if cfg.keep_route:  # never every yaw rate: some column of the strongest braking remains
-        lateral = off_route(ts, vocab.yaw_rate_values, cfg.route_margin_m,
-                            cfg.route_heading_deg, cfg.route_horizon_s, cfg.route_tolerance_m)
-        unsafe |= lateral.to(logits.device).repeat(1, vocab.num_accel)
-    removed = (torch.softmax(logits.float(), -1) * unsafe).sum(-1)
-    return logits.masked_fill(unsafe, float("-inf")), removed
+    # standing with the way clear: go (behaviour cloning learned that standing predicts
+    # standing — from rest on a free road 66 % of its rollouts still stand after 10 s)
+    restart = torch.as_tensor((v < cfg.restart_below) & (v_safe >= cfg.restart_clear))
+    return unsafe | (restart[:, None] & (accel[None] <= 0.0))  # a_max ≥ 5 m/s² there
+
+
+def _lateral(ts: TokenSet, cfg: GuardConfig, vocab: ActionVocab) -> torch.Tensor | None:
+    """(B, J) bool, the yaw rates removed (never all): off the route, or into another box
+    unless that leaves none on the route (None: both rules off)."""
+    w = vocab.yaw_rate_values
+    off = (off_route(ts, w, cfg.route_margin_m, cfg.route_heading_deg, cfg.route_horizon_s,
+                     cfg.route_tolerance_m) if cfg.keep_route else None)
+    if not cfg.steer_clear:
+        return off
+    side = steering_conflicts(ts, w, cfg.steer_margin_m)
+    if off is None:
+        return side
+    both = off | side
+    return torch.where(both.all(-1, keepdim=True), off, both)
+
+
+def _turning_on_the_spot(v: np.ndarray, cfg: GuardConfig, vocab: ActionVocab,
+                         device: torch.device) -> torch.Tensor:
+    """(B, A) bool: actions whose yaw rate exceeds the faster of the speeds at the start
+    and end of the step over ``min_turn_radius_m`` (+ half a yaw-rate bin) — CTRA turns a
+    standing car on the spot, a car cannot (measured: queued learned cars turned 12–34°
+    while standing and blocked the lane beside)."""
+    if not cfg.min_turn_radius_m:
+        return torch.zeros(len(v), len(vocab), dtype=torch.bool, device=device)
+    a = np.repeat(vocab.accel_values, vocab.num_yaw_rate)  # (A,) per action id
+    w = np.tile(np.abs(vocab.yaw_rate_values), vocab.num_accel)
+    fastest = np.maximum(v[:, None], v[:, None] + a[None] * DT_MODEL).clip(min=0.0)
+    half_bin = 0.5 * (vocab.yaw_rate_max - vocab.yaw_rate_min) / (vocab.num_yaw_rate - 1)
+    return torch.as_tensor(w[None] > fastest / cfg.min_turn_radius_m + half_bin, device=device)

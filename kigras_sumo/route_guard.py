@@ -82,19 +82,24 @@ def route_violation(ts: TokenSet, yaw_rates: np.ndarray, margin_m: float, headin
     start, direction, mask = route_segments(ts, reach)
     points, heads = arc_checkpoints(speed, half_len, yaw_rates, horizon_s)
     b, j, k, _ = points.shape
-    p = points.reshape(b, j * k, 1, 2)
-    a, d = start[:, None], direction[:, None]  # (B, 1, S, 2)
-    len2 = (d * d).sum(-1).clamp_min(1e-9)
-    u = (((p - a) * d).sum(-1) / len2).clamp(0.0, 1.0)  # (B, JK, S)
-    dist = (p - a - u[..., None] * d).norm(dim=-1)
-    seg_head = torch.atan2(d[..., 1], d[..., 0])  # (B, 1, S)
-    turn = torch.remainder(heads.reshape(b, j * k, 1) - seg_head + math.pi, 2 * math.pi) - math.pi
-    match = mask[:, None] & (turn.abs() <= math.radians(heading_deg))
-    over = torch.where(match, (dist - margin_m).clamp_min(0.0), torch.full_like(dist, NO_MATCH))
-    worst = over.min(-1).values  # (B, JK)
+    length = direction.norm(dim=-1).clamp_min(1e-6)  # (B, S)
+    ux, uy = direction[..., 0] / length, direction[..., 1] / length
+    ax, ay = start[..., 0], start[..., 1]
+    # along / across each segment, as batched matrix products: [x, y, 1] · [u; −a·u]
+    p = torch.cat([points.reshape(b, j * k, 2), torch.ones(b, j * k, 1)], -1)  # (B, JK, 3)
+    along = p @ torch.stack([ux, uy, -(ax * ux + ay * uy)], 1)  # (B, JK, S)
+    across = p @ torch.stack([uy, -ux, -(ax * uy - ay * ux)], 1)
+    dist2 = (along - length[:, None]).clamp_min_(0.0)  # beyond either end, in place
+    before = along.neg_().clamp_min_(0.0)
+    dist2.mul_(dist2).addcmul_(before, before).addcmul_(across, across)
+    h = heads.reshape(b, j * k, 1)  # same direction: cos(heading − segment's) ≥ cos(limit)
+    cos = torch.cat([torch.cos(h), torch.sin(h)], -1) @ torch.stack([ux, uy], 1)
+    match = (cos >= math.cos(math.radians(heading_deg))).logical_and_(mask[:, None])
+    dist2.masked_fill_(~match, NO_MATCH ** 2)
+    worst = (dist2.min(-1).values.sqrt() - margin_m).clamp_min(0.0)  # (B, JK)
     ends = torch.cat([start, start + direction], 1).norm(dim=-1)  # (B, 2S)
     coverage = torch.where(torch.cat([mask, mask], 1), ends, torch.zeros_like(ends)).amax(1)
-    beyond = p[:, :, 0].norm(dim=-1) > coverage[:, None]  # past the route's end in the tokens
+    beyond = points.reshape(b, j * k, 2).norm(dim=-1) > coverage[:, None]  # the route's end
     worst = torch.where(beyond, torch.zeros_like(worst), worst)
     return worst.reshape(b, j, k).amax(-1), mask.any(1)
 

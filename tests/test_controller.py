@@ -46,17 +46,19 @@ def test_takeover_after_the_history_and_feasible_motion(sim):
             first_seen.setdefault(v, now)
         for v in ctl.driven:
             taken.setdefault(v, now)
-            track.setdefault(v, []).append((*sim.vehicle.getPosition(v), sim.vehicle.getAngle(v)))
+            track.setdefault(v, []).append((*sim.vehicle.getPosition(v), sim.vehicle.getAngle(v),
+                                            sim.vehicle.getLength(v)))
     assert ctl.counters.driven > 3 and ctl.counters.decisions > 10 and ctl.counters.errors == 0
     assert all(taken[v] - first_seen[v] >= 1.0 - 1e-6 for v in taken)  # ≥ 1 s of history
     for pts in track.values():
         p = np.array(pts)
         if len(p) < 4:
             continue
-        speed = np.linalg.norm(np.diff(p[:, :2], axis=0), axis=1) / 0.1  # front bumper
         yaw = np.unwrap(np.deg2rad(90.0 - p[:, 2]))
+        centre = p[:, :2] - 0.5 * p[:, 3:4] * np.stack([np.cos(yaw), np.sin(yaw)], -1)
+        speed = np.linalg.norm(np.diff(centre, axis=0), axis=1) / 0.1  # SUMO reports fronts
         assert (np.abs(np.diff(yaw)) / 0.1 <= 1.5 + 1e-6).all()
-        assert (np.abs(np.diff(speed)) / 0.1 <= 5.0 + 0.5).all()  # bumper path ≈ CTRA
+        assert (np.abs(np.diff(speed)) / 0.1 <= 5.0 + 0.5).all()  # the centre's path: CTRA
 
 
 @pytest.mark.parametrize("step_length", [0.5, 1.0])

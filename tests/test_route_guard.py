@@ -167,3 +167,48 @@ def test_bends_ahead_cap_the_speed_so_that_the_car_can_take_them():
     guarded, _ = guard_logits(torch.zeros(1, len(VOCAB)), _bend_tokens(14.0, 6.0), CFG)
     allowed = torch.isfinite(guarded[0]).reshape(VOCAB.num_accel, -1).any(1).numpy()
     assert VOCAB.accel_values[allowed].max() < 0  # 14 m/s: slow down now
+
+
+def test_a_driven_car_that_stands_for_stuck_s_goes_back_to_sumo():
+    import libsumo as sim
+
+    from kigras_sumo.sumo.controller import attach
+    from kigras_sumo.sumo.run import COLLISIONS
+
+    sim.start(["sumo", "-n", str(ROOT / "networks/freeway/freeway.net.xml"), "--step-length",
+               "0.1", "--no-step-log", "true", "--no-warnings", "true", *COLLISIONS])
+    ctl = None
+    try:
+        sim.route.add("r", ["AB", "BC", "CD"])
+        sim.vehicle.add("car", "r", departPos="100", departSpeed="3", departLane="1")
+        ctl = attach(sim, _steering_model(0.0, accel=-5.0), ids="car", sampling=GREEDY,
+                     stuck_s=5.0)  # a model that brakes and stands, no guard to restart it
+        for _ in range(150):
+            sim.simulationStep()
+        assert ctl.counters.releases == {"stuck": 1} and "car" in sim.vehicle.getIDList()
+    finally:
+        if ctl is not None:
+            ctl.detach()  # libsumo keeps listeners across close() and start()
+        sim.simulationStep()
+        sim.close()
+
+
+def test_a_vehicle_sumo_maps_to_no_lane_where_a_lane_meets_a_junction_is_still_on_the_road():
+    import libsumo as sim
+
+    from kigras_sumo.sumo.world import off_network
+
+    sim.start(["sumo", "-n", str(ROOT / "networks/roundabout/roundabout.net.xml"),
+               "--step-length", "0.1", "--no-step-log", "true", "--no-warnings", "true"])
+    try:
+        sim.route.add("r", ["A3R3", "R3R0", "R0A0"])
+        sim.vehicle.add("v", "r", departPos="100", departSpeed="0")
+        sim.simulationStep()
+        sim.vehicle.moveToXY("v", "", -1, 1.08, -31.5, 0.0, keepRoute=2)  # A3R3 ends at y −31.53
+        sim.simulationStep()
+        assert sim.vehicle.getLaneID("v") == "" and not off_network(sim, "v", 2.0)
+        sim.vehicle.moveToXY("v", "", -1, 12.0, -60.0, 0.0, keepRoute=2)  # in the field
+        sim.simulationStep()
+        assert sim.vehicle.getLaneID("v") == "" and off_network(sim, "v", 2.0)
+    finally:
+        sim.close()

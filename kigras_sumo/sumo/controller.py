@@ -32,7 +32,15 @@ from kigras_sumo.kinematics import ctra_step
 from kigras_sumo.kvcache import TemporalCache
 from kigras_sumo.rollout import token_batch
 from kigras_sumo.sampling import SamplingConfig, sample
-from kigras_sumo.sumo.world import lane_leaders, lanes_of_route, read_agents, read_signals
+from kigras_sumo.sumo.right_of_way import approaches, learned_give_way
+from kigras_sumo.sumo.world import (
+    lane_leaders,
+    lanes_of_route,
+    off_network,
+    read_agents,
+    read_signals,
+    stuck,
+)
 from kigras_sumo.tokens import StaticMap, build_tokens
 
 
@@ -51,12 +59,13 @@ class TakeoverConfig:
     capacity: int = 2048
     speed_factor: float = 10.0
     offroad_m: float = 2.0  # release once the box is this far outside its lane
+    stuck_s: float = 120.0  # … or once it has stood this long not at a red light (0: never)
 
     def __post_init__(self) -> None:
         if not 0.0 <= self.fraction <= 1.0 or self.history_s < DT_MODEL or self.capacity < 1:
             raise ValueError("TakeoverConfig: 0 ≤ fraction ≤ 1, history ≥ 0.5 s, capacity ≥ 1")
-        if self.offroad_m <= 0:
-            raise ValueError("TakeoverConfig: offroad_m must be positive")
+        if self.offroad_m <= 0 or self.stuck_s < 0:
+            raise ValueError("TakeoverConfig: offroad_m must be positive, stuck_s ≥ 0")
 
 
 @dataclass
@@ -121,6 +130,7 @@ class KigrasController:
         self.dropped = False  # SUMO has let go of the listener
         self._static: dict = {}  # vehicle id → length, width, type (read once)
         self._lane_width: dict[str, float] = {}
+        self._links: dict = {}  # junction connections and their foes, read once
 
     # -- the step listener ------------------------------------------------------------
     def step(self, t: float = 0.0) -> bool:
@@ -264,8 +274,7 @@ class KigrasController:
             logits = self.cache.step(self.model, h, slots)
             if self.guard is not None:
                 logits, removed = guard_logits(logits, ts, self.guard, self.vocab,
-                                               lane_leaders(self.sim, vids, world, index,
-                                                            decel=self.guard.decel))
+                                               self._leaders(vids, world, index))
                 self.counters.guarded += int((removed >= 0.01).sum())
             act = sample(logits, self.sampling, self._gen)
         self.prev[slots] = act
@@ -273,6 +282,15 @@ class KigrasController:
         for k, v in enumerate(vids):
             self.driven[v].action = u[k]
         self.counters.decisions += len(vids)
+
+    def _leaders(self, vids: list[str], world, index: dict[str, int]):
+        """What the guard must stop for beyond the tokens: SUMO lane leaders, red lights,
+        give-way lines (for SUMO's foes and, by the links, for learned ones)."""
+        speed = {v: float(world.speed[index[v]]) for v in vids}
+        give = learned_give_way(self.sim, approaches(self.sim, vids, speed, self._links),
+                                self._links)
+        return lane_leaders(self.sim, vids, world, index, decel=self.guard.decel,
+                            give_way=give)
 
     def _move(self) -> None:
         for vid, car in list(self.driven.items()):
@@ -291,11 +309,14 @@ class KigrasController:
                 car.route_index = car.route.index(edge, car.route_index)
             lane = self.sim.vehicle.getLaneID(vid)
             if not lane:
-                self.release(vid, "lost_lane")
+                if off_network(self.sim, vid, self.takeover.offroad_m):
+                    self.release(vid, "lost_lane")
             elif self._outside(vid, lane, car.width) > self.takeover.offroad_m:
                 self.release(vid, "offroad")
             elif edge == car.route[-1]:
                 self.release(vid, "route_end")
+            elif self.takeover.stuck_s and stuck(self.sim, vid, self.takeover.stuck_s):
+                self.release(vid, "stuck")  # SUMO's junction logic takes over
 
     def _outside(self, vid: str, lane: str, width: float) -> float:
         """How far (m) the vehicle's box reaches beyond the edge of the lane SUMO mapped it

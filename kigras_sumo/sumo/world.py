@@ -14,6 +14,7 @@ import numpy as np
 
 from kigras_sumo.data.sumo_network import SumoNetwork, lane_signals
 from kigras_sumo.geometry import front_to_centre, sumo_angle_to_yaw
+from kigras_sumo.sumo.right_of_way import CLEAR_SPEED, FOE_START, GIVE_WAY_MARGIN_S
 from kigras_sumo.tokens import WorldState
 from kigras_sumo.types import AgentType
 
@@ -91,14 +92,18 @@ YELLOW_STATES = "yY"  # … and yellow, when it can still stop comfortably
 
 
 def lane_leaders(sim, vids: list[str], world: WorldState, index: dict[str, int],
-                 lookahead_m: float = 200.0, decel: float = 4.5
-                 ) -> tuple[np.ndarray, np.ndarray]:
+                 lookahead_m: float = 200.0, decel: float = 4.5,
+                 give_way: dict[str, float] | None = None) -> tuple[np.ndarray, np.ndarray]:
     """Bumper-to-bumper gap (m) and speed (m/s, from ``world`` at rows ``index``) of each
     vehicle's leader along its lanes — SUMO's getLeader, whose distance excludes the
     follower's minGap —; inf / 0 where there is none within ``lookahead_m``.
 
     A red signal ahead (getNextTLS) is a stopped leader at its stop line; so is a yellow
-    one the vehicle can still stop for at half of ``decel`` (m/s²)."""
+    one the vehicle can still stop for at half of ``decel`` (m/s²); so is the end of its
+    lane before a junction where it must give way (SUMO's right of way, getJunctionFoes)
+    to a foe that would reach their conflict point before the vehicle has cleared it —
+    ``give_way``: those distances for learned foes, which getJunctionFoes does not see
+    (:mod:`kigras_sumo.sumo.right_of_way`)."""
     gap, speed = np.full(len(vids), np.inf), np.zeros(len(vids))
     for k, v in enumerate(vids):
         try:
@@ -107,12 +112,44 @@ def lane_leaders(sim, vids: list[str], world: WorldState, index: dict[str, int],
                 gap[k] = max(got[1] + sim.vehicle.getMinGap(v), 0.0)
                 j = index.get(got[0])
                 speed[k] = world.speed[j] if j is not None else 0.0
-            red = _stop_line(sim.vehicle.getNextTLS(v), float(world.speed[index[v]]), decel)
-            if red < gap[k]:
-                gap[k], speed[k] = red, 0.0
+            v_own = float(world.speed[index[v]])
+            stop = min(_stop_line(sim.vehicle.getNextTLS(v), v_own, decel),
+                       _give_way_line(sim, v, v_own, world, index),
+                       (give_way or {}).get(v, np.inf))
+            if stop < gap[k]:
+                gap[k], speed[k] = stop, 0.0
         except Exception:  # noqa: BLE001 - no lane leader known for this one
             continue
     return gap, speed
+
+
+
+
+def _give_way_line(sim, vid: str, v: float, world: WorldState, index: dict[str, int],
+                   lookahead_m: float = 50.0) -> float:
+    """Distance (m) to the end of the vehicle's lane where it must wait for a foe with
+    the right of way (inf if none, or once it is inside the junction): one that reaches
+    the conflict point (at its own speed) before the vehicle, at ≥ 3 m/s, has left it
+    plus GIVE_WAY_MARGIN_S — a foe standing in the conflict area included."""
+    lane = sim.vehicle.getLaneID(vid)
+    if not lane or lane.startswith(":"):
+        return np.inf
+    for foe, _, foe_dist, ego_exit, _, _, _, ego_yields, _ in sim.vehicle.getJunctionFoes(
+            vid, lookahead_m):
+        j = index.get(foe)
+        v_foe = float(world.speed[j]) if j is not None else 0.0
+        foe_at = foe_dist / max(v_foe, FOE_START)
+        if (ego_yields and foe_at < ego_exit / max(v, CLEAR_SPEED) + GIVE_WAY_MARGIN_S
+                and not _held(sim, foe)):
+            return max(sim.lane.getLength(lane) - sim.vehicle.getLanePosition(vid), 0.0)
+    return np.inf
+
+
+def _held(sim, vid: str) -> bool:
+    """Whether ``vid`` is before a signal that tells it to stop (the right of way
+    getJunctionFoes reports is the junction's own, whatever the lights say)."""
+    tls = sim.vehicle.getNextTLS(vid)
+    return bool(tls) and tls[0][3] in STOP_STATES
 
 
 def _stop_line(tls: list, v: float, decel: float) -> float:
@@ -122,3 +159,23 @@ def _stop_line(tls: list, v: float, decel: float) -> float:
         if state in STOP_STATES or (state in YELLOW_STATES and dist >= v * v / decel):
             return max(float(dist), 0.0)
     return np.inf
+
+
+def stuck(sim, vid: str, after_s: float) -> bool:
+    """Whether ``vid`` has stood for ``after_s`` seconds, and not before a red or yellow
+    light: a deadlock a learned driver will not leave (two boxes locked at a junction)."""
+    if sim.vehicle.getWaitingTime(vid) < after_s:
+        return False
+    tls = sim.vehicle.getNextTLS(vid)
+    return not (tls and tls[0][3] in STOP_STATES + YELLOW_STATES)
+
+
+def off_network(sim, vid: str, margin_m: float) -> bool:
+    """Whether ``vid``'s front bumper lies more than ``margin_m`` beyond the edge of the
+    nearest lane. For a vehicle SUMO has mapped to no lane: moveToXY leaves one there also
+    on the road, where a lane meets a junction (measured: 0.5 m beside the centre line,
+    right at the start of an internal lane of the roundabout)."""
+    x, y = sim.vehicle.getPosition(vid)
+    edge, pos, index = sim.simulation.convertRoad(x, y)
+    px, py = sim.simulation.convert2D(edge, pos, index)
+    return float(np.hypot(x - px, y - py)) > 0.5 * sim.lane.getWidth(f"{edge}_{index}") + margin_m

@@ -1,0 +1,89 @@
+"""Steering into others, the guard's third rule: yaw rates whose arc meets a box are masked.
+
+The safe-speed rule looks straight ahead; route keeping lets a vehicle use every lane of
+its route. Neither stops it from drifting into the car beside it — measured at the
+intersection (2026-12-13): the gridlocks began where a learned car cut into an occupied
+neighbouring lane on the approach, or turned into oncoming traffic, and the two boxes
+then stood overlapping for the rest of the hour.
+
+Each box is three circles along its length (radius half its width). The target holds a
+candidate yaw rate at today's speed, the others keep their velocity (in the target's
+frame); a yaw rate conflicts where at 0.5 s or 1 s a target circle comes within
+``margin_m`` of another box's circle. Boxes that going straight would meet too (ahead, or
+touching already) are the safe-speed rule's business — braking, not swerving — and mask
+nothing here.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import torch
+
+from kigras_sumo.route_guard import arc_checkpoints
+from kigras_sumo.tokens import TokenSet
+
+CHECK_S = 1.0  # checkpoints every 0.5 s up to this
+
+
+def box_shapes(ts: TokenSet) -> tuple[np.ndarray, ...]:
+    """Centres (B, Ka, 2) m, headings (B, Ka) rad, lengths and widths (B, Ka) m of every
+    box in the token set (element 0 the target), from its edge vectors (edge 0 runs
+    front-left → rear-left, edge 1 rear-left → rear-right)."""
+    v = ts.agent_vectors.astype(np.float64)  # (B, Ka, 4, 4)
+    centre = v[..., :2].mean(-2)
+    e0 = v[..., 0, 2:] - v[..., 0, :2]
+    e1 = v[..., 1, 2:] - v[..., 1, :2]
+    heading = np.arctan2(-e0[..., 1], -e0[..., 0])
+    return centre, heading, np.hypot(*np.moveaxis(e0, -1, 0)), np.hypot(*np.moveaxis(e1, -1, 0))
+
+
+def _near_boxes(ts: TokenSet, centre: torch.Tensor, speed: np.ndarray) -> torch.Tensor:
+    """(B, N) indices (into the others, 0 … K−1) of the boxes that could be met within
+    CHECK_S: the N nearest, N the most any target has within speed · CHECK_S · 2 + 10 m
+    (padding: boxes that are masked or out of reach, harmless)."""
+    dist = centre[:, 1:].norm(dim=-1)
+    reach = torch.as_tensor(2.0 * speed * CHECK_S + 10.0, dtype=torch.float32)[:, None]
+    inside = torch.as_tensor(ts.agent_mask[:, 1:]) & (dist <= reach)
+    n = max(int(inside.sum(1).max()), 1)
+    return torch.where(inside, dist, torch.full_like(dist, float("inf"))).argsort(1)[:, :n]
+
+
+def _circles(centre: torch.Tensor, heading: torch.Tensor, length: torch.Tensor,
+             width: torch.Tensor) -> torch.Tensor:
+    """Centres (..., 3, 2) of three circles of radius width/2 covering each box (...)."""
+    off = (0.5 * (length - width)).clamp_min(0.0)[..., None] * torch.tensor([-1.0, 0.0, 1.0])
+    unit = torch.stack([torch.cos(heading), torch.sin(heading)], -1)[..., None, :]
+    return centre[..., None, :] + off[..., None] * unit
+
+
+def steering_conflicts(ts: TokenSet, yaw_rates: np.ndarray, margin_m: float) -> torch.Tensor:
+    """(B, J) bool: the yaw rates that would bring the target into another box within
+    1 s (never the straightest: a box it meets masks nothing)."""
+    centre, heading, length, width = (torch.as_tensor(a, dtype=torch.float32)
+                                      for a in box_shapes(ts))
+    speed = np.maximum(ts.agent_velocity[:, 0, 0].astype(np.float64), 0.0)
+    points, heads = arc_checkpoints(speed, np.zeros(len(speed)), yaw_rates, CHECK_S)
+    ego = _circles(points, heads, length[:, :1, None].expand(heads.shape),
+                   width[:, :1, None].expand(heads.shape))  # (B, J, K, 3, 2)
+    t = torch.arange(1, ego.shape[2] + 1, dtype=torch.float32) * 0.5  # (K,)
+    near = _near_boxes(ts, centre, speed)  # (B, N) indices of the boxes within reach
+    pick = lambda x: torch.gather(x[:, 1:], 1, near)  # noqa: E731 - (B, Ka) → (B, N)
+    vel = torch.as_tensor(ts.agent_velocity[:, 1:], dtype=torch.float32)
+    vel = torch.gather(vel, 1, near[..., None].expand(-1, -1, 2))
+    c = torch.gather(centre[:, 1:], 1, near[..., None].expand(-1, -1, 2))
+    moved = c[:, :, None] + vel[:, :, None] * t[None, None, :, None]  # (B, N, K, 2)
+    n, k = moved.shape[1], moved.shape[2]
+    w_o = pick(width)
+    other = _circles(moved, pick(heading)[..., None].expand(-1, n, k),
+                     pick(length)[..., None].expand(-1, n, k), w_o[..., None].expand(-1, n, k))
+    hit = torch.zeros(ego.shape[0], ego.shape[1], n, dtype=torch.bool)
+    reach = (0.5 * (width[:, :1] + w_o) + margin_m).repeat_interleave(3, 1)  # (B, 3N)
+    for step in range(k):  # squared distances |e|² + |o|² − 2 e·o as one batched product
+        e = ego[:, :, step].reshape(ego.shape[0], -1, 2)  # (B, 3J, 2)
+        o = other[:, :, step].reshape(ego.shape[0], -1, 2)  # (B, 3N, 2)
+        d2 = (e * e).sum(-1)[..., None] + (o * o).sum(-1)[:, None] - 2.0 * e @ o.transpose(1, 2)
+        near_hit = (d2 < (reach * reach)[:, None]).reshape(e.shape[0], -1, 3, n, 3)
+        hit |= near_hit.any(4).any(2)
+    hit &= torch.gather(torch.as_tensor(ts.agent_mask[:, 1:]), 1, near)[:, None, :]
+    straight = hit[:, [int(np.abs(yaw_rates).argmin())]]  # in the way of going straight:
+    return (hit & ~straight).any(-1)  # … braking's business, not steering's
