@@ -212,3 +212,33 @@ def test_a_vehicle_sumo_maps_to_no_lane_where_a_lane_meets_a_junction_is_still_o
         assert sim.vehicle.getLaneID("v") == "" and off_network(sim, "v", 2.0)
     finally:
         sim.close()
+
+
+def test_a_learned_left_turner_gives_way_to_an_oncoming_learned_car():
+    import libsumo as sim
+
+    from kigras_sumo.sumo.controller import attach
+    from kigras_sumo.sumo.run import COLLISIONS
+
+    sim.start(["sumo", "-n", str(ROOT / "networks/intersection/intersection.net.xml"),
+               "--step-length", "0.1", "--no-step-log", "true", "--no-warnings", "true",
+               *COLLISIONS])
+    ctl = None
+    try:
+        sim.trafficlight.setPhase("C", 2)  # east-west green: straight 'G', left turns 'g'
+        sim.trafficlight.setPhaseDuration("C", 1000.0)
+        sim.route.add("left", ["EC", "CS"])
+        sim.route.add("straight", ["WC", "CE"])
+        sim.vehicle.add("L", "left", departPos="160", departSpeed="10", departLane="1")
+        sim.vehicle.add("S", "straight", departPos="140", departSpeed="10", departLane="1")
+        ctl = attach(sim, _steering_model(0.0), ids="L|S", guard=CFG, sampling=GREEDY)
+        collisions = 0  # without the learned give-way line: 347 collision reports, both stuck
+        for _ in range(400):
+            sim.simulationStep()
+            collisions += len(sim.simulation.getCollisions())
+        assert collisions == 0 and ctl.counters.releases == {"route_end": 2}
+    finally:
+        if ctl is not None:
+            ctl.detach()  # libsumo keeps listeners across close() and start()
+        sim.simulationStep()
+        sim.close()

@@ -27,15 +27,14 @@ CLEAR_SPEED = 3.0  # m/s: the least speed assumed for crossing
 @dataclass(frozen=True)
 class Approach:
     """A vehicle before a junction: the internal lanes of its connection, their length
-    (m), its distance to the junction (m), its speed (m/s), whether it has the right of
-    way and whether its link has foes at all."""
+    (m), its distance to the junction (m), its speed (m/s) and whether it has the right
+    of way."""
 
     internal: tuple[str, ...]
     length: float
     dist: float
     speed: float
     major: bool
-    has_foe: bool
 
 
 def internal_chain(sim, via: str, cache: dict) -> tuple[tuple[str, ...], float]:
@@ -44,8 +43,8 @@ def internal_chain(sim, via: str, cache: dict) -> tuple[tuple[str, ...], float]:
         chain, lane = [], via
         while lane.startswith(":") and len(chain) < 4:
             chain.append(lane)
-            nxt = sim.lane.getLinks(lane)
-            lane = nxt[0][0] if nxt else ""
+            nxt = sim.lane.getLinks(lane)  # (to lane, …, via internal lane, …) as getNextLinks
+            lane = nxt[0][4] if nxt else ""
         cache[via] = (tuple(chain), float(sum(sim.lane.getLength(x) for x in chain)))
     return cache[via]
 
@@ -62,8 +61,7 @@ def approaches(sim, vids: list[str], speed: dict[str, float], cache: dict
             continue
         chain, length = internal_chain(sim, links[0][4], cache)
         dist = sim.lane.getLength(lane) - sim.vehicle.getLanePosition(v)
-        out[v] = Approach(chain, length, max(dist, 0.0), speed[v], links[0][5] in MAJOR,
-                          bool(links[0][3]))
+        out[v] = Approach(chain, length, max(dist, 0.0), speed[v], links[0][5] in MAJOR)
     return out
 
 
@@ -73,7 +71,7 @@ def learned_give_way(sim, approach: dict[str, Approach], cache: dict) -> dict[st
     major = [(a, v) for v, a in approach.items() if a.major]
     out = {}
     for v, a in approach.items():
-        if a.major or not a.has_foe or not major:
+        if a.major or not major:
             continue
         foes = _foes(sim, a.internal, cache)
         clear = (a.dist + a.length) / max(a.speed, CLEAR_SPEED) + GIVE_WAY_MARGIN_S
