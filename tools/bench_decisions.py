@@ -1,12 +1,13 @@
 """Benchmark model decisions (token building + forward with KV cache + sampling); JSON out.
 
-    python tools/bench_decisions.py [--model PATH] [--batches 1,8,64,512,2048] [--out F]
+    python tools/bench_decisions.py [--model PATH] [--batches 1,8,64,512,2048] [--guard] [--out F]
 
 A decision is what the simulator asks of the model for one vehicle every 0.5 s: build its
 token set from the world, fuse the scene, one cached temporal step, sample an action. The
 script reports decisions/s per batch size, the model's FLOPs per decision (torch's flop
 counter), the fp32 GEMM FLOP/s of this machine measured in the same run, and the ratio of
-the model's achieved FLOP/s to that roofline.
+the model's achieved FLOP/s to that roofline. ``--guard``: with the safety guard (all its
+token-side rules) between the forward and the sampling, as ``run --guard`` decides.
 """
 
 from __future__ import annotations
@@ -24,6 +25,7 @@ from bench_kinematics import emit, machine  # noqa: E402
 from bench_tokens import make_grid, random_world  # noqa: E402
 
 from kigras_sumo.data.sumo_network import lane_signals, read_network  # noqa: E402
+from kigras_sumo.guard import GuardConfig, guard_logits  # noqa: E402
 from kigras_sumo.kvcache import TemporalCache  # noqa: E402
 from kigras_sumo.load import load_model  # noqa: E402
 from kigras_sumo.model import KigrasModel, ModelConfig  # noqa: E402
@@ -42,10 +44,12 @@ def gemm_flops(n: int = 2048, repeat: int = 10) -> float:
 
 
 @torch.inference_mode()
-def decide(model, cache, world, targets, static, signals, route, prev, gen):
+def decide(model, cache, world, targets, static, signals, route, prev, gen, guard=None):
     ts = build_tokens(world, targets, static, signals, route)
     h = model.encode(token_batch(ts, prev))[:, 0]
     logits = cache.step(model, h, torch.from_numpy(targets))
+    if guard is not None:
+        logits, _ = guard_logits(logits, ts, guard)
     return sample(logits, SamplingConfig(), gen)
 
 
@@ -63,8 +67,10 @@ def main() -> int:
                                                "or an untrained one if none is shipped)")
     ap.add_argument("--batches", default="1,8,64,256,512,1024,2048")
     ap.add_argument("--repeat-s", type=float, default=3.0, help="seconds per batch size")
+    ap.add_argument("--guard", action="store_true", help="with the safety guard")
     ap.add_argument("--out", type=Path)
     args = ap.parse_args()
+    guard = GuardConfig() if args.guard else None
     try:
         model = load_model(args.model)
         which = str(args.model or "default")
@@ -86,7 +92,7 @@ def main() -> int:
         route = rng.random((b, len(net.roadmap.lane_ids))) < 0.05
         cache = TemporalCache(model, capacity=max(b, 500))
         prev = torch.full((b,), model.cfg.start_token)
-        call = (world, targets, static, signals, route, prev, gen)
+        call = (world, targets, static, signals, route, prev, gen, guard)
         decide(model, cache, *call)  # warm up
         n, t = 0, time.perf_counter()
         while time.perf_counter() - t < args.repeat_s:
@@ -100,6 +106,7 @@ def main() -> int:
         print(f"batch {b:5d}: {b / el:9.0f} decisions/s, {fl / 1e6:.1f} MFLOP each, "
               f"{fl * b / el / roof:.1%} of GEMM", file=sys.stderr)
     result = {"machine": machine(), "model": which, "threads": torch.get_num_threads(),
+              "guard": args.guard,
               "gemm_fp32_flops": roof, "rows": rows}
     emit(result, args.out)
     return 0
