@@ -7,7 +7,7 @@ what is ahead of it (SUMO's Krauss safe speed,
 is left, the strongest braking remains. Its lateral half, route keeping
 (``keep_route``, :mod:`kigras_sumo.route_guard`), removes the yaw rates that would take
 the front bumper off the vehicle's route within 1.5 s and caps the speed before bends.
-A vehicle standing (< 0.5 m/s) where it could go (safe speed ≥ 3 m/s) is made to go: the
+A vehicle standing (< 0.5 m/s) where it could go (safe speed ≥ 5 m/s) is made to go: the
 model's standing-predicts-standing habit otherwise leaves it there (``restart_*``).
 
 "What is ahead" is read from the very token set the model sees (its frame, its agents,
@@ -63,7 +63,7 @@ class GuardConfig:
     steer_margin_m: float = 0.2  # … closer than this (kigras_sumo.side_guard)
     min_turn_radius_m: float = 4.5  # no yaw rate above speed / this (no turning on the spot)
     restart_below: float = 0.5  # standing (below this, m/s) where it could go at …
-    restart_clear: float = 3.0  # … this safe speed (m/s) or more: no braking or waiting
+    restart_clear: float = 5.0  # … this safe speed (m/s) or more (≥ 6 m to a stopped car)
 
     def __post_init__(self) -> None:
         if not (self.decel > 0 and self.reaction_s > 0 and self.min_gap >= 0

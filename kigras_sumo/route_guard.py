@@ -113,24 +113,37 @@ def off_route(ts: TokenSet, yaw_rates: np.ndarray, margin_m: float, heading_deg:
     return ~allowed & has_route[:, None]
 
 
+BEND_WINDOW = 3  # vectors a bend's heading change is measured over (lanelet jitter)
+
+
 def curve_speed(ts: TokenSet, lateral_accel: float, decel: float) -> np.ndarray:
     """The speed (B,) m/s from which each target can still slow, at ``decel`` m/s², to
     take the sharpest bend of its route ahead at ``lateral_accel`` m/s² (inf if none).
 
-    A bend is the heading change between consecutive vectors of one on-route centre-line
-    piece over their mean length (κ, 1/m); it counts where the joint lies in front of the
-    target and the piece runs within 90° of its heading; its speed limit
+    A bend is the heading change from one vector of an on-route centre-line piece to the
+    one BEND_WINDOW further (fewer in a shorter piece) over the length between their
+    middles (κ, 1/m) — over one vector, the jitter of NGSIM's lanelets alone capped US-101
+    cars at 10 m/s on a straight freeway (median; they drove 12). It counts where it lies
+    in front of the target on a piece running within 90° of its heading; its limit
     √(lateral_accel / κ) is carried back over the distance d to it: √(v_c² + 2·decel·d).
     Without it a car meeting a 6 m right turn at 11 m/s needs a yaw rate beyond the 1.5
     rad/s the vocabulary has, and leaves its lane however the yaw rate is chosen."""
     vec = ts.map_vectors.astype(np.float64)  # (B, M, V, 4)
     dx, dy = vec[..., 2] - vec[..., 0], vec[..., 3] - vec[..., 1]
     theta, length = np.arctan2(dy, dx), np.hypot(dx, dy)
-    route = (ts.map_on_route & (ts.map_type == MapType.LANE_CENTRE))[..., None]
-    pair = ts.vector_mask[..., :-1] & ts.vector_mask[..., 1:] & route
-    bend = np.abs(np.remainder(theta[..., 1:] - theta[..., :-1] + np.pi, 2 * np.pi) - np.pi)
-    kappa = bend / np.maximum(0.5 * (length[..., 1:] + length[..., :-1]), 1e-3)
-    jx, jy = vec[..., :-1, 2], vec[..., :-1, 3]  # the joints, in each target's frame
+    valid = ts.vector_mask & (ts.map_on_route & (ts.map_type == MapType.LANE_CENTRE))[..., None]
+    n = valid.sum(-1, keepdims=True)  # (B, M, 1) valid vectors (a prefix) per piece
+    k = np.clip(n - 1, 1, BEND_WINDOW)
+    i = np.arange(vec.shape[2] - 1)[None, None]  # window starts
+    j = np.minimum(i + k, vec.shape[2] - 1)
+    pair = (i + k < n) & valid[..., :-1]
+    bend = np.abs(np.remainder(np.take_along_axis(theta, j, -1) - theta[..., :-1] + np.pi,
+                               2 * np.pi) - np.pi)
+    run = np.cumsum(length, -1)  # arc length to each vector's end
+    mid = run - 0.5 * length
+    span = np.take_along_axis(mid, j, -1) - mid[..., :-1]
+    kappa = bend / np.maximum(span, 1e-3)
+    jx, jy = vec[..., :-1, 2], vec[..., :-1, 3]  # where the window starts to turn
     ahead = pair & (jx > 0.0) & (np.cos(theta[..., :-1]) > 0.0) & (kappa > 1e-4)
     half_len = np.abs(ts.agent_vectors[:, 0, :, 0]).max(-1).astype(np.float64)
     dist = np.maximum(np.hypot(jx, jy) - half_len[:, None, None], 0.0)
