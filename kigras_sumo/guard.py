@@ -7,7 +7,7 @@ what is ahead of it (SUMO's Krauss safe speed,
 is left, the strongest braking remains. Its lateral half, route keeping
 (``keep_route``, :mod:`kigras_sumo.route_guard`), removes the yaw rates that would take
 the front bumper off the vehicle's route within 1.5 s and caps the speed before bends.
-A vehicle standing (< 0.5 m/s) where it could go (safe speed ≥ 5 m/s) is made to go: the
+A vehicle standing (< 0.5 m/s) where it could go (safe speed ≥ 3 m/s) is made to go: the
 model's standing-predicts-standing habit otherwise leaves it there (``restart_*``).
 
 "What is ahead" is read from the very token set the model sees (its frame, its agents,
@@ -63,7 +63,7 @@ class GuardConfig:
     steer_margin_m: float = 0.2  # … closer than this (kigras_sumo.side_guard)
     min_turn_radius_m: float = 4.5  # no yaw rate above speed / this (no turning on the spot)
     restart_below: float = 0.5  # standing (below this, m/s) where it could go at …
-    restart_clear: float = 5.0  # … this safe speed (m/s) or more (≥ 6 m to a stopped car)
+    restart_clear: float = 3.0  # … this safe speed (m/s) or more (≥ 3.5 m to a stopped car)
 
     def __post_init__(self) -> None:
         if not (self.decel > 0 and self.reaction_s > 0 and self.min_gap >= 0
@@ -151,19 +151,23 @@ def _longitudinal(ts: TokenSet, v: np.ndarray, cfg: GuardConfig, vocab: ActionVo
     """(B, A) bool: accelerations above the safe speed (leaders, bends), and — standing
     where it could go — the ones that keep it standing."""
     gap, v_lead = leader_ahead(ts, cfg.corridor_m, cfg)
-    v_safe = safe_speed(gap, v_lead, cfg)
+    clear = safe_speed(gap, v_lead, cfg)  # behind what stands or drives ahead
     if leaders is not None:
-        v_safe = np.minimum(v_safe, safe_speed(*leaders, cfg))
-    if cfg.keep_route:
+        clear = np.minimum(clear, safe_speed(*leaders, cfg))
+    v_safe = clear
+    if cfg.keep_route:  # … and before the bends of the route
         v_safe = np.minimum(v_safe, curve_speed(ts, cfg.curve_lateral_accel, cfg.curve_decel))
-    a_max = torch.as_tensor((v_safe - v) / DT_MODEL)  # (B,) m/s², inf = free road
+    a_max = (v_safe - v) / DT_MODEL  # (B,) m/s², inf = free road
     accel = torch.as_tensor(vocab.accel_values).repeat_interleave(vocab.num_yaw_rate)  # (A,)
-    unsafe = accel[None] > a_max[:, None]
+    unsafe = accel[None] > torch.as_tensor(a_max)[:, None]
     unsafe &= accel[None] > accel.min()  # the strongest braking always remains
     # standing with the way clear: go (behaviour cloning learned that standing predicts
-    # standing — from rest on a free road 66 % of its rollouts still stand after 10 s)
-    restart = torch.as_tensor((v < cfg.restart_below) & (v_safe >= cfg.restart_clear))
-    return unsafe | (restart[:, None] & (accel[None] <= 0.0))  # a_max ≥ 5 m/s² there
+    # standing — from rest on a free road 66 % of its rollouts still stand after 10 s);
+    # a bend ahead slows the start, it does not forbid it (a roundabout's entry: 4.6 m/s)
+    smallest_go = float(vocab.accel_values[vocab.accel_values > 0].min())
+    restart = torch.as_tensor((v < cfg.restart_below) & (clear >= cfg.restart_clear)
+                              & (a_max >= smallest_go))
+    return unsafe | (restart[:, None] & (accel[None] <= 0.0))
 
 
 def _lateral(ts: TokenSet, cfg: GuardConfig, vocab: ActionVocab) -> torch.Tensor | None:
