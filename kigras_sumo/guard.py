@@ -38,6 +38,7 @@ from kigras_sumo.constants import DT_MODEL
 from kigras_sumo.route_guard import curve_speed, off_route
 from kigras_sumo.side_guard import steering_conflicts
 from kigras_sumo.tokens import TokenSet
+from kigras_sumo.types import SignalState
 
 
 @dataclass(frozen=True)
@@ -146,6 +147,16 @@ def guard_logits(logits: torch.Tensor, ts: TokenSet, cfg: GuardConfig,
     return logits.masked_fill(unsafe, float("-inf")), removed
 
 
+def red_ahead(ts: TokenSet, reach_m: float = 30.0) -> np.ndarray:
+    """(B,) bool: a lane of the target's route within ``reach_m`` ahead shows red or
+    yellow in its tokens — a car standing there waits, it is not stuck (in SUMO the stop
+    line is a leader as well; NGSIM rollouts know only the tokens)."""
+    stop = np.isin(ts.map_signal, (SignalState.RED, SignalState.YELLOW)) & ts.map_on_route
+    x, y = ts.map_vectors[..., 2], ts.map_vectors[..., 3]  # (B, M, V) vector ends
+    near = ts.vector_mask & (x > -5.0) & (np.hypot(x, y) < reach_m)
+    return (stop & near.any(-1)).any(-1)
+
+
 def _longitudinal(ts: TokenSet, v: np.ndarray, cfg: GuardConfig, vocab: ActionVocab,
                   leaders: tuple[np.ndarray, np.ndarray] | None) -> torch.Tensor:
     """(B, A) bool: accelerations above the safe speed (leaders, bends), and — standing
@@ -166,7 +177,7 @@ def _longitudinal(ts: TokenSet, v: np.ndarray, cfg: GuardConfig, vocab: ActionVo
     # a bend ahead slows the start, it does not forbid it (a roundabout's entry: 4.6 m/s)
     smallest_go = float(vocab.accel_values[vocab.accel_values > 0].min())
     restart = torch.as_tensor((v < cfg.restart_below) & (clear >= cfg.restart_clear)
-                              & (a_max >= smallest_go))
+                              & (a_max >= smallest_go) & ~red_ahead(ts))
     return unsafe | (restart[:, None] & (accel[None] <= 0.0))
 
 

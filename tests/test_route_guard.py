@@ -242,3 +242,19 @@ def test_a_learned_left_turner_gives_way_to_an_oncoming_learned_car():
             ctl.detach()  # libsumo keeps listeners across close() and start()
         sim.simulationStep()
         sim.close()
+
+
+def test_a_standing_car_is_made_to_go_unless_its_light_says_stop():
+    from kigras_sumo.types import SignalState
+
+    scene = _scene()
+    world = WorldState(xy=np.zeros((1, 2)), yaw=np.zeros(1), speed=np.zeros(1),
+                       length=np.array([4.5]), width=np.array([1.8]),
+                       agent_type=np.array([AgentType.VEHICLE], np.int8), valid=np.ones(1, bool))
+    accel = np.repeat(VOCAB.accel_values, VOCAB.num_yaw_rate)
+    for state, goes in ((SignalState.GREEN, True), (SignalState.RED, False)):
+        ts = build_tokens(world, np.array([0]), StaticMap.build(scene.roadmap),
+                          np.full(3, state, np.int8), np.ones((1, 3), bool))
+        guarded, _ = guard_logits(torch.zeros(1, len(VOCAB)), ts, CFG)
+        allowed = accel[torch.isfinite(guarded[0]).numpy()]
+        assert (allowed.min() > 0) == goes  # free road: only accelerations remain
