@@ -4,11 +4,11 @@ from pathlib import Path
 import numpy as np
 import pytest
 import torch
+from sumo_helpers import fixed_policy
 
 from kigras_sumo.actions import ActionVocab
 from kigras_sumo.data.carfollowing import FollowingPair, pair_scene
 from kigras_sumo.guard import GuardConfig, guard_logits, leader_ahead, safe_speed
-from kigras_sumo.model import KigrasModel, ModelConfig
 from kigras_sumo.rollout import RolloutConfig, rollout
 from kigras_sumo.sampling import SamplingConfig
 from kigras_sumo.tokens import StaticMap, WorldState, build_tokens
@@ -82,14 +82,7 @@ def test_unsafe_accelerations_are_masked_and_the_strongest_braking_remains():
 def _full_throttle_model():
     """A tiny model that wants as much acceleration as it can get, straight ahead: its
     logits grow with the acceleration and fall steeply with the yaw rate."""
-    torch.manual_seed(0)
-    model = KigrasModel(ModelConfig(d_model=16, heads=2, fusion_layers=1, temporal_layers=1,
-                                    max_steps=6)).eval()
-    u = VOCAB.decode(np.arange(len(VOCAB)))
-    with torch.no_grad():
-        model.head.weight.zero_()
-        model.head.bias.copy_(torch.as_tensor(4.0 * u[:, 0] - 200.0 * np.abs(u[:, 1])))
-    return model
+    return fixed_policy(lambda u: 4.0 * u[:, 0] - 200.0 * np.abs(u[:, 1]))
 
 
 GREEDY = SamplingConfig(mode="greedy")

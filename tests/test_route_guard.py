@@ -1,22 +1,20 @@
-"""Route keeping (the guard's lateral half): exact masks, steering back, closed loop, SUMO."""
+"""The guard beyond safe speed: route keeping, bends, steering clear, restart, give-way, stuck."""
 
 from dataclasses import replace
-from pathlib import Path
 
 import numpy as np
 import torch
+from sumo_helpers import fixed_policy, sumo_on
 
 from kigras_sumo.actions import ActionVocab
 from kigras_sumo.data.carfollowing import LANE_WIDTH, FollowingPair, pair_scene
 from kigras_sumo.guard import GuardConfig, guard_logits
-from kigras_sumo.model import KigrasModel, ModelConfig
 from kigras_sumo.rollout import RolloutConfig, rollout
 from kigras_sumo.route_guard import off_route
 from kigras_sumo.sampling import SamplingConfig
 from kigras_sumo.tokens import StaticMap, WorldState, build_tokens
 from kigras_sumo.types import AgentType
 
-ROOT = Path(__file__).resolve().parents[1]
 VOCAB = ActionVocab()
 W = VOCAB.yaw_rate_values
 CFG = GuardConfig()
@@ -78,15 +76,8 @@ def test_the_guard_masks_every_acceleration_of_a_removed_yaw_rate():
 def _steering_model(yaw_rate: float, accel: float = 0.0):
     """A tiny model whose greedy action is (accel, yaw_rate) and which prefers yaw rates
     near it (its logits fall with the distance to both)."""
-    torch.manual_seed(0)
-    model = KigrasModel(ModelConfig(d_model=16, heads=2, fusion_layers=1, temporal_layers=1,
-                                    max_steps=6)).eval()
-    u = VOCAB.decode(np.arange(len(VOCAB)))
-    with torch.no_grad():
-        model.head.weight.zero_()
-        model.head.bias.copy_(torch.as_tensor(-20.0 * np.abs(u[:, 0] - accel)
-                                              - 50.0 * np.abs(u[:, 1] - yaw_rate)))
-    return model
+    return fixed_policy(lambda u: -20.0 * np.abs(u[:, 0] - accel)
+                        - 50.0 * np.abs(u[:, 1] - yaw_rate))
 
 
 def test_a_guarded_rollout_keeps_a_drifting_model_on_its_road():
@@ -108,30 +99,19 @@ def test_a_guarded_rollout_keeps_a_drifting_model_on_its_road():
 def _turn(guard):
     """Drive one vehicle straight-minded into a left turn (E→C→S) at the signalised
     intersection; returns the controller's release counts."""
-    import libsumo as sim
-
     from kigras_sumo.sumo.controller import attach
-    from kigras_sumo.sumo.run import COLLISIONS
 
-    sim.start(["sumo", "-n", str(ROOT / "networks/intersection/intersection.net.xml"),
-               "--step-length", "0.1", "--no-step-log", "true", "--no-warnings", "true",
-               *COLLISIONS])
-    ctl = None
-    try:
+    with sumo_on("intersection") as (sim, controllers):
         sim.trafficlight.setProgram("C", "off")  # no red light to wait at
         sim.route.add("r", ["EC", "CS"])
         sim.vehicle.add("car", "r", departPos="120", departSpeed="8", departLane="1")
         ctl = attach(sim, _steering_model(0.0), ids="car", guard=guard, sampling=GREEDY)
+        controllers.append(ctl)
         for _ in range(300):
             sim.simulationStep()
             if "car" not in ctl.driven and ctl.counters.driven:
                 break
         return dict(ctl.counters.releases)
-    finally:
-        if ctl is not None:
-            ctl.detach()  # libsumo keeps listeners across close() and start()
-        sim.simulationStep()
-        sim.close()
 
 
 def test_in_sumo_route_keeping_takes_a_straight_minded_car_round_its_turn():
@@ -170,37 +150,23 @@ def test_bends_ahead_cap_the_speed_so_that_the_car_can_take_them():
 
 
 def test_a_driven_car_that_stands_for_stuck_s_goes_back_to_sumo():
-    import libsumo as sim
-
     from kigras_sumo.sumo.controller import attach
-    from kigras_sumo.sumo.run import COLLISIONS
 
-    sim.start(["sumo", "-n", str(ROOT / "networks/freeway/freeway.net.xml"), "--step-length",
-               "0.1", "--no-step-log", "true", "--no-warnings", "true", *COLLISIONS])
-    ctl = None
-    try:
+    with sumo_on("freeway") as (sim, controllers):
         sim.route.add("r", ["AB", "BC", "CD"])
         sim.vehicle.add("car", "r", departPos="100", departSpeed="3", departLane="1")
         ctl = attach(sim, _steering_model(0.0, accel=-5.0), ids="car", sampling=GREEDY,
                      stuck_s=5.0)  # a model that brakes and stands, no guard to restart it
+        controllers.append(ctl)
         for _ in range(150):
             sim.simulationStep()
         assert ctl.counters.releases == {"stuck": 1} and "car" in sim.vehicle.getIDList()
-    finally:
-        if ctl is not None:
-            ctl.detach()  # libsumo keeps listeners across close() and start()
-        sim.simulationStep()
-        sim.close()
 
 
 def test_a_vehicle_sumo_maps_to_no_lane_where_a_lane_meets_a_junction_is_still_on_the_road():
-    import libsumo as sim
-
     from kigras_sumo.sumo.world import off_network
 
-    sim.start(["sumo", "-n", str(ROOT / "networks/roundabout/roundabout.net.xml"),
-               "--step-length", "0.1", "--no-step-log", "true", "--no-warnings", "true"])
-    try:
+    with sumo_on("roundabout") as (sim, _):
         sim.route.add("r", ["A3R3", "R3R0", "R0A0"])
         sim.vehicle.add("v", "r", departPos="100", departSpeed="0")
         sim.simulationStep()
@@ -210,21 +176,12 @@ def test_a_vehicle_sumo_maps_to_no_lane_where_a_lane_meets_a_junction_is_still_o
         sim.vehicle.moveToXY("v", "", -1, 12.0, -60.0, 0.0, keepRoute=2)  # in the field
         sim.simulationStep()
         assert sim.vehicle.getLaneID("v") == "" and off_network(sim, "v", 2.0)
-    finally:
-        sim.close()
 
 
 def test_a_learned_left_turner_gives_way_to_an_oncoming_learned_car():
-    import libsumo as sim
-
     from kigras_sumo.sumo.controller import attach
-    from kigras_sumo.sumo.run import COLLISIONS
 
-    sim.start(["sumo", "-n", str(ROOT / "networks/intersection/intersection.net.xml"),
-               "--step-length", "0.1", "--no-step-log", "true", "--no-warnings", "true",
-               *COLLISIONS])
-    ctl = None
-    try:
+    with sumo_on("intersection") as (sim, controllers):
         sim.trafficlight.setPhase("C", 2)  # east-west green: straight 'G', left turns 'g'
         sim.trafficlight.setPhaseDuration("C", 1000.0)
         sim.route.add("left", ["EC", "CS"])
@@ -232,16 +189,12 @@ def test_a_learned_left_turner_gives_way_to_an_oncoming_learned_car():
         sim.vehicle.add("L", "left", departPos="160", departSpeed="10", departLane="1")
         sim.vehicle.add("S", "straight", departPos="140", departSpeed="10", departLane="1")
         ctl = attach(sim, _steering_model(0.0), ids="L|S", guard=CFG, sampling=GREEDY)
+        controllers.append(ctl)
         collisions = 0  # without the learned give-way line: 347 collision reports, both stuck
         for _ in range(400):
             sim.simulationStep()
             collisions += len(sim.simulation.getCollisions())
         assert collisions == 0 and ctl.counters.releases == {"route_end": 2}
-    finally:
-        if ctl is not None:
-            ctl.detach()  # libsumo keeps listeners across close() and start()
-        sim.simulationStep()
-        sim.close()
 
 
 def test_a_standing_car_is_made_to_go_unless_its_light_says_stop():
