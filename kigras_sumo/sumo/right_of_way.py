@@ -1,4 +1,4 @@
-"""Right of way among learned vehicles at junctions (the guard's give-way lines).
+"""Right of way at junctions: the guard's give-way lines, for SUMO's foes and learned ones.
 
 SUMO's ``getJunctionFoes`` reports the foes SUMO knows to be approaching a junction, and
 a vehicle moved by ``moveToXY`` registers no approach: learned foes are invisible to it
@@ -13,10 +13,13 @@ cleared it (+ ``GIVE_WAY_MARGIN_S``).
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
 
+STOP_STATES = "rRu"  # SUMO link states a vehicle stops for (red, red-yellow) …
+YELLOW_STATES = "yY"  # … and yellow, when it can still stop comfortably
 MAJOR = "GMO"  # link states with the right of way (green, major, signal off)
 MINOR = "gmsow="  # … and those that must give way; any other state is a stop
 GIVE_WAY_MARGIN_S = 1.5  # a foe this much later than our clearing the junction is no foe
@@ -65,6 +68,38 @@ def approaches(sim, vids: list[str], speed: dict[str, float], cache: dict
     return out
 
 
+def must_wait(foe_dist: float, foe_speed: float, clear_dist: float, speed: float) -> bool:
+    """Whether a foe ``foe_dist`` m from the junction (or conflict point) at ``foe_speed``
+    arrives before the vehicle, ``clear_dist`` m from clearing it at ``speed``, has cleared
+    it plus GIVE_WAY_MARGIN_S (standing foes count at FOE_START, slow crossings at
+    CLEAR_SPEED)."""
+    return (foe_dist / max(foe_speed, FOE_START)
+            < clear_dist / max(speed, CLEAR_SPEED) + GIVE_WAY_MARGIN_S)
+
+
+def sumo_give_way_line(sim, vid: str, speed: float, speed_of: Callable[[str], float],
+                       lookahead_m: float = 50.0) -> float:
+    """Distance (m) to the end of the vehicle's lane where it must wait for a foe SUMO
+    knows (getJunctionFoes) with the right of way (inf if none, or once it is inside the
+    junction); a foe standing in the conflict area included, one held by its light not
+    (the right of way getJunctionFoes reports is the junction's, whatever the lights
+    say). ``speed_of``: a vehicle's speed (m/s) by id."""
+    lane = sim.vehicle.getLaneID(vid)
+    if not lane or lane.startswith(":"):
+        return np.inf
+    for foe, _, foe_dist, ego_exit, _, _, _, ego_yields, _ in sim.vehicle.getJunctionFoes(
+            vid, lookahead_m):
+        if (ego_yields and must_wait(foe_dist, speed_of(foe), ego_exit, speed)
+                and not _held(sim, foe)):
+            return max(sim.lane.getLength(lane) - sim.vehicle.getLanePosition(vid), 0.0)
+    return np.inf
+
+
+def _held(sim, vid: str) -> bool:
+    tls = sim.vehicle.getNextTLS(vid)
+    return bool(tls) and tls[0][3] in STOP_STATES
+
+
 def learned_give_way(sim, approach: dict[str, Approach], cache: dict) -> dict[str, float]:
     """Distance (m) to the junction for each minor approach that must wait for a major
     one crossing its path; the others are absent."""
@@ -74,10 +109,9 @@ def learned_give_way(sim, approach: dict[str, Approach], cache: dict) -> dict[st
         if a.major or not major:
             continue
         foes = _foes(sim, a.internal, cache)
-        clear = (a.dist + a.length) / max(a.speed, CLEAR_SPEED) + GIVE_WAY_MARGIN_S
         for b, u in major:
-            arrives = b.dist / max(b.speed, FOE_START)
-            if u != v and foes.intersection(b.internal) and arrives < clear:
+            if (u != v and foes.intersection(b.internal)
+                    and must_wait(b.dist, b.speed, a.dist + a.length, a.speed)):
                 out[v] = a.dist
                 break
     return out

@@ -14,7 +14,7 @@ import numpy as np
 
 from kigras_sumo.data.sumo_network import SumoNetwork, lane_signals
 from kigras_sumo.geometry import front_to_centre, sumo_angle_to_yaw
-from kigras_sumo.sumo.right_of_way import CLEAR_SPEED, FOE_START, GIVE_WAY_MARGIN_S
+from kigras_sumo.sumo.right_of_way import STOP_STATES, YELLOW_STATES, sumo_give_way_line
 from kigras_sumo.tokens import WorldState
 from kigras_sumo.types import AgentType
 
@@ -87,10 +87,6 @@ def lanes_of_route(net: SumoNetwork, edges: list[str]) -> np.ndarray:
     return np.array(sorted(set(rows)), dtype=np.int64)
 
 
-STOP_STATES = "rRu"  # SUMO link states a vehicle stops for (red, red-yellow) …
-YELLOW_STATES = "yY"  # … and yellow, when it can still stop comfortably
-
-
 def lane_leaders(sim, vids: list[str], world: WorldState, index: dict[str, int],
                  lookahead_m: float = 200.0, decel: float = 4.5,
                  give_way: dict[str, float] | None = None) -> tuple[np.ndarray, np.ndarray]:
@@ -114,7 +110,7 @@ def lane_leaders(sim, vids: list[str], world: WorldState, index: dict[str, int],
                 speed[k] = world.speed[j] if j is not None else 0.0
             v_own = float(world.speed[index[v]])
             stop = min(_stop_line(sim.vehicle.getNextTLS(v), v_own, decel),
-                       _give_way_line(sim, v, v_own, world, index),
+                       sumo_give_way_line(sim, v, v_own, lambda u: _speed(world, index, u)),
                        (give_way or {}).get(v, np.inf))
             if stop < gap[k]:
                 gap[k], speed[k] = stop, 0.0
@@ -123,33 +119,9 @@ def lane_leaders(sim, vids: list[str], world: WorldState, index: dict[str, int],
     return gap, speed
 
 
-
-
-def _give_way_line(sim, vid: str, v: float, world: WorldState, index: dict[str, int],
-                   lookahead_m: float = 50.0) -> float:
-    """Distance (m) to the end of the vehicle's lane where it must wait for a foe with
-    the right of way (inf if none, or once it is inside the junction): one that reaches
-    the conflict point (at its own speed) before the vehicle, at ≥ 3 m/s, has left it
-    plus GIVE_WAY_MARGIN_S — a foe standing in the conflict area included."""
-    lane = sim.vehicle.getLaneID(vid)
-    if not lane or lane.startswith(":"):
-        return np.inf
-    for foe, _, foe_dist, ego_exit, _, _, _, ego_yields, _ in sim.vehicle.getJunctionFoes(
-            vid, lookahead_m):
-        j = index.get(foe)
-        v_foe = float(world.speed[j]) if j is not None else 0.0
-        foe_at = foe_dist / max(v_foe, FOE_START)
-        if (ego_yields and foe_at < ego_exit / max(v, CLEAR_SPEED) + GIVE_WAY_MARGIN_S
-                and not _held(sim, foe)):
-            return max(sim.lane.getLength(lane) - sim.vehicle.getLanePosition(vid), 0.0)
-    return np.inf
-
-
-def _held(sim, vid: str) -> bool:
-    """Whether ``vid`` is before a signal that tells it to stop (the right of way
-    getJunctionFoes reports is the junction's own, whatever the lights say)."""
-    tls = sim.vehicle.getNextTLS(vid)
-    return bool(tls) and tls[0][3] in STOP_STATES
+def _speed(world: WorldState, index: dict[str, int], vid: str) -> float:
+    j = index.get(vid)
+    return float(world.speed[j]) if j is not None else 0.0
 
 
 def _stop_line(tls: list, v: float, decel: float) -> float:
