@@ -1,0 +1,88 @@
+"""Where and why learned cars are released, and which stand at the end; JSON out.
+
+    python tools/trace_releases.py intersection [--end 600] [--no-guard] [--seed 0]
+        [--takeover 0.5] [--out F]
+
+Runs the scenario like ``kigras-sumo run`` (libsumo, collision checks, no outputs) and
+records every release that is not ``route_end`` — time, cause, the car's CTRA state and
+last action, the lane and edge SUMO put it on, its route — and, at the end, every driven
+car still standing: its lane, next signal, SUMO leader and waiting time. This is how the
+guard's rules were found (docs/benchmarks.md, "The full guard"): read the first releases
+and the first standing cars of a run, not the totals.
+"""
+
+from __future__ import annotations
+
+import argparse
+import math
+import sys
+from collections import Counter
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from bench_kinematics import emit, machine  # noqa: E402
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def _state(sim, ctl, vid: str) -> dict:
+    car = ctl.driven[vid]
+    x, y, yaw, v = (float(a) for a in car.state[:4])
+    return {"t": sim.simulation.getTime(), "vid": vid, "xy": [round(x, 2), round(y, 2)],
+            "yaw_deg": round(math.degrees(yaw)), "speed": round(v, 2),
+            "action": [round(float(a), 2) for a in car.action], "route": list(car.route),
+            "lane": sim.vehicle.getLaneID(vid), "road": sim.vehicle.getRoadID(vid)}
+
+
+def trace(scenario: str, end: float, guard: bool, seed: int, takeover: float) -> dict:
+    import libsumo as sim
+
+    from kigras_sumo.guard import GuardConfig
+    from kigras_sumo.sumo.controller import attach
+    from kigras_sumo.sumo.run import COLLISIONS
+
+    cfg = ROOT / "scenarios" / scenario / f"{scenario}.sumocfg"
+    sim.start(["sumo", "-c", str(cfg), "--seed", str(seed), "--no-step-log", "true",
+               "--no-warnings", "true", *COLLISIONS])
+    ctl = attach(sim, guard=GuardConfig() if guard else None, fraction=takeover, seed=seed)
+    released, plain = [], ctl.release
+
+    def logged(vid: str, cause: str) -> None:
+        if vid in ctl.driven and cause not in ("route_end", "detach"):
+            released.append({"cause": cause, **_state(sim, ctl, vid)})
+        plain(vid, cause)
+
+    ctl.release = logged
+    try:
+        while sim.simulation.getTime() < end - 1e-9:
+            sim.simulationStep()
+        standing = [{**_state(sim, ctl, v), "waiting_s": sim.vehicle.getWaitingTime(v),
+                     "next_signal": [s[3] for s in sim.vehicle.getNextTLS(v)[:1]],
+                     "sumo_leader": sim.vehicle.getLeader(v, 100.0)}
+                    for v in ctl.driven if sim.vehicle.getSpeed(v) < 0.1]
+        releases = dict(ctl.counters.releases)
+    finally:
+        ctl.detach()
+        sim.simulationStep()
+        sim.close()
+    return {"releases": releases, "by_cause": dict(Counter(r["cause"] for r in released)),
+            "released": released, "standing_at_end": standing}
+
+
+def main() -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("scenario", help="a folder of scenarios/")
+    ap.add_argument("--end", type=float, default=600.0, help="simulated seconds")
+    ap.add_argument("--no-guard", action="store_true", help="the model alone")
+    ap.add_argument("--seed", type=int, default=0)
+    ap.add_argument("--takeover", type=float, default=0.5)
+    ap.add_argument("--out", type=Path)
+    args = ap.parse_args()
+    result = trace(args.scenario, args.end, not args.no_guard, args.seed, args.takeover)
+    emit({"tool": "trace_releases", "machine": machine(), "scenario": args.scenario,
+          "end_s": args.end, "guard": not args.no_guard, "seed": args.seed, **result}, args.out)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
