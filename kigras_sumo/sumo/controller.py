@@ -32,11 +32,13 @@ from kigras_sumo.kinematics import ctra_step
 from kigras_sumo.kvcache import TemporalCache
 from kigras_sumo.rollout import token_batch
 from kigras_sumo.sampling import SamplingConfig, sample
+from kigras_sumo.sumo.handback import put_back, restore_route
 from kigras_sumo.sumo.right_of_way import approaches, learned_give_way
 from kigras_sumo.sumo.world import (
     lane_leaders,
     lanes_of_route,
     off_network,
+    outside_lane,
     read_agents,
     read_signals,
     stuck,
@@ -311,20 +313,13 @@ class KigrasController:
             if not lane:
                 if off_network(self.sim, vid, self.takeover.offroad_m):
                     self.release(vid, "lost_lane")
-            elif self._outside(vid, lane, car.width) > self.takeover.offroad_m:
+            elif outside_lane(self.sim, vid, lane, car.width, self._lane_width) > \
+                    self.takeover.offroad_m:
                 self.release(vid, "offroad")
             elif edge == car.route[-1]:
                 self.release(vid, "route_end")
             elif self.takeover.stuck_s and stuck(self.sim, vid, self.takeover.stuck_s):
                 self.release(vid, "stuck")  # SUMO's junction logic takes over
-
-    def _outside(self, vid: str, lane: str, width: float) -> float:
-        """How far (m) the vehicle's box reaches beyond the edge of the lane SUMO mapped it
-        to (the nearest one: beyond it by more than a lane's width means off the road)."""
-        lateral = abs(self.sim.vehicle.getLateralLanePosition(vid))
-        if lane not in self._lane_width:
-            self._lane_width[lane] = self.sim.lane.getWidth(lane)
-        return lateral + 0.5 * width - 0.5 * self._lane_width[lane]
 
     def release(self, vid: str, cause: str) -> None:
         """Hand ``vid`` back to SUMO (its route, speed and lane-change modes restored)."""
@@ -332,8 +327,10 @@ class KigrasController:
         if car is None:
             return
         try:
-            (self._put_back if cause in ("offroad", "lost_lane") else self._restore_route)(
-                vid, car)
+            if cause in ("offroad", "lost_lane"):
+                put_back(self.sim, vid, car.state, car.route)
+            else:
+                restore_route(self.sim, vid, car.route)
         except Exception:  # noqa: BLE001 - e.g. destination unreachable: keep SUMO's route
             pass
         try:
@@ -343,29 +340,6 @@ class KigrasController:
         except Exception:  # noqa: BLE001 - the vehicle may be gone already
             pass
         self._forget(vid, cause)
-
-    def _restore_route(self, vid: str, car: _Driven) -> None:
-        """The demand's route from where the vehicle is; on an edge off that route (moveToXY
-        may map a vehicle anywhere), a new route to the same destination."""
-        edge = self.sim.vehicle.getRoadID(vid)
-        if edge in car.route:
-            self.sim.vehicle.setRoute(vid, list(car.route[car.route.index(edge):]))
-        elif edge and not edge.startswith(":"):
-            self.sim.vehicle.changeTarget(vid, car.route[-1])
-
-    def _put_back(self, vid: str, car: _Driven) -> None:
-        """Move a vehicle that left the road onto the nearest place of its route, at its
-        speed (a vehicle off every lane would vanish from SUMO on the next step). Where the
-        destination cannot be reached from there, the vehicle goes on along SUMO's route."""
-        try:
-            self._restore_route(vid, car)
-        except Exception:  # noqa: BLE001 - as in release
-            pass
-        length = self.sim.vehicle.getLength(vid)
-        front = centre_to_front(car.state[:2], car.state[2], length)
-        self.sim.vehicle.moveToXY(vid, "", -1, float(front[0]), float(front[1]),
-                                  float(yaw_to_sumo_angle(car.state[2])), keepRoute=1)
-        self.sim.vehicle.setPreviousSpeed(vid, float(max(car.state[3], 0.0)))
 
     def _forget(self, vid: str, cause: str) -> None:
         car = self.driven.pop(vid)

@@ -151,3 +151,14 @@ def off_network(sim, vid: str, margin_m: float) -> bool:
     edge, pos, index = sim.simulation.convertRoad(x, y)
     px, py = sim.simulation.convert2D(edge, pos, index)
     return float(np.hypot(x - px, y - py)) > 0.5 * sim.lane.getWidth(f"{edge}_{index}") + margin_m
+
+
+def outside_lane(sim, vid: str, lane: str, width: float, lane_widths: dict[str, float]
+                 ) -> float:
+    """How far (m) the vehicle's box (``width`` m) reaches beyond the edge of the lane
+    SUMO mapped it to (the nearest one: beyond it by more than a lane's width means off
+    the road); ``lane_widths``: a cache the caller keeps."""
+    lateral = abs(sim.vehicle.getLateralLanePosition(vid))
+    if lane not in lane_widths:
+        lane_widths[lane] = sim.lane.getWidth(lane)
+    return lateral + 0.5 * width - 0.5 * lane_widths[lane]
