@@ -36,7 +36,7 @@ import torch
 from kigras_sumo.actions import ActionVocab
 from kigras_sumo.constants import DT_MODEL
 from kigras_sumo.route_guard import curve_speed, off_route
-from kigras_sumo.side_guard import steering_conflicts
+from kigras_sumo.side_guard import box_shapes, steering_conflicts
 from kigras_sumo.tokens import TokenSet
 from kigras_sumo.types import SignalState
 
@@ -100,10 +100,8 @@ def leader_ahead(ts: TokenSet, corridor_m: float, cfg: GuardConfig | None = None
     in_lane = (y_hi > -half_wid[:, None]) & (y_lo < half_wid[:, None])
     ahead = ts.agent_mask[:, 1:] & in_lane & (x_hi > 0.0)
     gap = np.maximum(x_lo - half_len[:, None], 0.0)
-    if cfg is not None:  # edge 0 runs front-left → rear-left: minus its direction = heading
-        edge = ts.agent_vectors[:, 1:, 0].astype(np.float64)  # (B, K, 4)
-        cos = -(edge[..., 2] - edge[..., 0]) / np.maximum(
-            np.hypot(edge[..., 2] - edge[..., 0], edge[..., 3] - edge[..., 1]), 1e-9)
+    if cfg is not None:
+        cos = np.cos(box_shapes(ts)[1][:, 1:])  # their headings in the target's frame
         v = np.maximum(ts.agent_velocity[:, 0, 0].astype(np.float64), 0.0)
         near = gap <= (v * cfg.imminent_s + 5.0)[:, None]
         ahead &= (cos >= np.cos(np.radians(cfg.same_direction_deg))) | near

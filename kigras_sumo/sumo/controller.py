@@ -41,6 +41,7 @@ from kigras_sumo.sumo.world import (
     outside_lane,
     read_agents,
     read_signals,
+    speed_lookup,
     stuck,
 )
 from kigras_sumo.tokens import StaticMap, build_tokens
@@ -288,9 +289,9 @@ class KigrasController:
     def _leaders(self, vids: list[str], world, index: dict[str, int]):
         """What the guard must stop for beyond the tokens: SUMO lane leaders, red lights,
         give-way lines (for SUMO's foes and, by the links, for learned ones)."""
-        speed = {v: float(world.speed[index[v]]) for v in vids}
-        give = learned_give_way(self.sim, approaches(self.sim, vids, speed, self._links),
-                                self._links)
+        give = learned_give_way(
+            self.sim, approaches(self.sim, vids, speed_lookup(world, index), self._links),
+            self._links)
         return lane_leaders(self.sim, vids, world, index, decel=self.guard.decel,
                             give_way=give)
 

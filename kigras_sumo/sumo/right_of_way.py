@@ -52,10 +52,10 @@ def internal_chain(sim, via: str, cache: dict) -> tuple[tuple[str, ...], float]:
     return cache[via]
 
 
-def approaches(sim, vids: list[str], speed: dict[str, float], cache: dict
+def approaches(sim, vids: list[str], speed_of: Callable[[str], float], cache: dict
                ) -> dict[str, Approach]:
     """The approach of every vehicle of ``vids`` that is on a normal lane with a link ahead
-    that it may use (major or minor)."""
+    that it may use (major or minor); ``speed_of``: a vehicle's speed (m/s) by id."""
     out = {}
     for v in vids:
         lane = sim.vehicle.getLaneID(v)
@@ -64,7 +64,7 @@ def approaches(sim, vids: list[str], speed: dict[str, float], cache: dict
             continue
         chain, length = internal_chain(sim, links[0][4], cache)
         dist = sim.lane.getLength(lane) - sim.vehicle.getLanePosition(v)
-        out[v] = Approach(chain, length, max(dist, 0.0), speed[v], links[0][5] in MAJOR)
+        out[v] = Approach(chain, length, max(dist, 0.0), speed_of(v), links[0][5] in MAJOR)
     return out
 
 
@@ -95,9 +95,14 @@ def sumo_give_way_line(sim, vid: str, speed: float, speed_of: Callable[[str], fl
     return np.inf
 
 
-def _held(sim, vid: str) -> bool:
+def next_signal(sim, vid: str) -> str:
+    """The state of the next signal on ``vid``'s way ('' if none)."""
     tls = sim.vehicle.getNextTLS(vid)
-    return bool(tls) and tls[0][3] in STOP_STATES
+    return tls[0][3] if tls else ""
+
+
+def _held(sim, vid: str) -> bool:
+    return next_signal(sim, vid) in tuple(STOP_STATES)
 
 
 def learned_give_way(sim, approach: dict[str, Approach], cache: dict) -> dict[str, float]:

@@ -7,6 +7,7 @@ positions are front bumpers, angles are degrees clockwise from north.
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
 from types import ModuleType
 
@@ -14,7 +15,12 @@ import numpy as np
 
 from kigras_sumo.data.sumo_network import SumoNetwork, lane_signals
 from kigras_sumo.geometry import front_to_centre, sumo_angle_to_yaw
-from kigras_sumo.sumo.right_of_way import STOP_STATES, YELLOW_STATES, sumo_give_way_line
+from kigras_sumo.sumo.right_of_way import (
+    STOP_STATES,
+    YELLOW_STATES,
+    next_signal,
+    sumo_give_way_line,
+)
 from kigras_sumo.tokens import WorldState
 from kigras_sumo.types import AgentType
 
@@ -101,16 +107,16 @@ def lane_leaders(sim, vids: list[str], world: WorldState, index: dict[str, int],
     ``give_way``: those distances for learned foes, which getJunctionFoes does not see
     (:mod:`kigras_sumo.sumo.right_of_way`)."""
     gap, speed = np.full(len(vids), np.inf), np.zeros(len(vids))
+    speed_of = speed_lookup(world, index)
     for k, v in enumerate(vids):
         try:
             got = sim.vehicle.getLeader(v, lookahead_m)
             if got and got[0]:
                 gap[k] = max(got[1] + sim.vehicle.getMinGap(v), 0.0)
-                j = index.get(got[0])
-                speed[k] = world.speed[j] if j is not None else 0.0
-            v_own = float(world.speed[index[v]])
+                speed[k] = speed_of(got[0])
+            v_own = speed_of(v)
             stop = min(_stop_line(sim.vehicle.getNextTLS(v), v_own, decel),
-                       sumo_give_way_line(sim, v, v_own, lambda u: _speed(world, index, u)),
+                       sumo_give_way_line(sim, v, v_own, speed_of),
                        (give_way or {}).get(v, np.inf))
             if stop < gap[k]:
                 gap[k], speed[k] = stop, 0.0
@@ -119,9 +125,12 @@ def lane_leaders(sim, vids: list[str], world: WorldState, index: dict[str, int],
     return gap, speed
 
 
-def _speed(world: WorldState, index: dict[str, int], vid: str) -> float:
-    j = index.get(vid)
-    return float(world.speed[j]) if j is not None else 0.0
+def speed_lookup(world: WorldState, index: dict[str, int]) -> Callable[[str], float]:
+    """A vehicle's speed (m/s) in ``world`` by id (rows ``index``; 0 for one not in it)."""
+    def speed_of(vid: str) -> float:
+        j = index.get(vid)
+        return float(world.speed[j]) if j is not None else 0.0
+    return speed_of
 
 
 def _stop_line(tls: list, v: float, decel: float) -> float:
@@ -138,8 +147,7 @@ def stuck(sim, vid: str, after_s: float) -> bool:
     light: a deadlock a learned driver will not leave (two boxes locked at a junction)."""
     if sim.vehicle.getWaitingTime(vid) < after_s:
         return False
-    tls = sim.vehicle.getNextTLS(vid)
-    return not (tls and tls[0][3] in STOP_STATES + YELLOW_STATES)
+    return next_signal(sim, vid) not in tuple(STOP_STATES + YELLOW_STATES)
 
 
 def off_network(sim, vid: str, margin_m: float) -> bool:
