@@ -238,6 +238,9 @@ def _add_run(sub: argparse._SubParsersAction) -> None:
                    help="cap each learned acceleration at Krauss's safe speed behind what is "
                         "ahead (off by default: the model as it is; the summary counts how "
                         "often it intervened)")
+    p.add_argument("--sublane", type=float, default=None, metavar="M",
+                   help="SUMO's lateral resolution in m, so that its drivers see learned "
+                        "ones across lane lines (default 0.8; 0: whole lanes)")
     p.add_argument("--out", type=Path, default=Path("out/run_sumo"))
     p.set_defaults(run=_run_run)
 
@@ -248,7 +251,7 @@ def _run_run(args: argparse.Namespace) -> int:
     from kigras_sumo.load import load_model
     from kigras_sumo.sumo.controller import TakeoverConfig
     from kigras_sumo.sumo.record import network_of
-    from kigras_sumo.sumo.run import run
+    from kigras_sumo.sumo.run import SUBLANE_M, run
 
     network_of(args.config)  # one-line error before anything starts
     try:
@@ -269,7 +272,8 @@ def _run_run(args: argparse.Namespace) -> int:
 
         s = run(args.config, args.out, model, takeover, args.end, args.gui, advance,
                 sampling, not getattr(args, "no_fcd", False),
-                GuardConfig() if getattr(args, "guard", False) else None)
+                GuardConfig() if getattr(args, "guard", False) else None,
+                SUBLANE_M if getattr(args, "sublane", None) is None else args.sublane)
     print(f"\n{s['simulated_s']:.0f} s simulated in {s['wall_s']:.0f} s "
           f"({s['real_time_factor']:.1f}× real time); {s['vehicles_driven']} vehicles driven, "
           f"{s['decisions']} decisions ({s['decisions_per_s']:.0f}/s)")

@@ -8,14 +8,16 @@ costs +0.25 nats at the intersection, ``tools/probe_context.py``) but not well e
 
 The rule, on the very token set the model sees: hold a candidate yaw rate ω (and today's
 speed) for ``horizon_s``; at each checkpoint (every 0.5 s) the front bumper — SUMO's
-reference point, the one it maps to a lane — must lie within ``route_margin_m`` of a
-centre line of the vehicle's route (``map_on_route``) that runs within
-``route_heading_deg`` of its heading there. A checkpoint beyond the farthest route point
-in the tokens is not checked (the route's end, the tokens' 50 m). A yaw rate's violation
-is the worst checkpoint's distance beyond the margin; the allowed yaw rates are those
-without violation, or, when every one violates (the vehicle is off its route already),
-those within ``tolerance_m`` of the least violation — so the guard steers back. A target
-without route pieces in its tokens is left alone.
+reference point, the one it maps to a lane — must lie within ``route_margin_m`` of a centre
+line of the vehicle's route (``map_on_route``) that runs within ``route_heading_deg`` of
+its heading there. A checkpoint beyond the farthest route point ahead in the tokens is not
+checked (the route's end, or where the tokens' map pieces stop: lanes behind the target
+count towards their 50 m too — measured on the freeway, a coverage that counted them made a
+car at 26 m/s in the middle of its lane yank right at 0.48 rad/s where the pieces ahead
+stopped at 32 m). A yaw rate's violation is the worst checkpoint's distance beyond the
+margin; the allowed yaw rates are those without violation, or, when every one violates (the
+vehicle is off its route already), those within ``tolerance_m`` of the least violation — so
+the guard steers back. A target without route pieces in its tokens is left alone.
 
 Costs B · 63 yaw rates · checkpoints · route segments distances, in torch.
 """
@@ -97,8 +99,9 @@ def route_violation(ts: TokenSet, yaw_rates: np.ndarray, margin_m: float, headin
     match = (cos >= math.cos(math.radians(heading_deg))).logical_and_(mask[:, None])
     dist2.masked_fill_(~match, NO_MATCH ** 2)
     worst = (dist2.min(-1).values.sqrt() - margin_m).clamp_min(0.0)  # (B, JK)
-    ends = torch.cat([start, start + direction], 1).norm(dim=-1)  # (B, 2S)
-    coverage = torch.where(torch.cat([mask, mask], 1), ends, torch.zeros_like(ends)).amax(1)
+    ends = torch.cat([start, start + direction], 1)  # (B, 2S, 2)
+    ahead = torch.cat([mask, mask], 1) & (ends[..., 0] > 0.0)  # the route known ahead:
+    coverage = torch.where(ahead, ends.norm(dim=-1), torch.zeros_like(ends[..., 0])).amax(1)
     beyond = points.reshape(b, j * k, 2).norm(dim=-1) > coverage[:, None]  # the route's end
     worst = torch.where(beyond, torch.zeros_like(worst), worst)
     return worst.reshape(b, j, k).amax(-1), mask.any(1)

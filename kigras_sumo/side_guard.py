@@ -12,9 +12,19 @@ frame); a yaw rate conflicts where at 0.5 s or 1 s a target circle comes within
 ``margin_m`` of another box's circle. Boxes that going straight would meet too (ahead, or
 touching already) are the safe-speed rule's business — braking, not swerving — and mask
 nothing here.
+
+Gap acceptance, the same check looking back: a box coming from behind beside the target
+(a car in the next lane) is checked up to FOLLOWER_S: a lane change must not make it
+brake harder than B_SAFE (MOBIL's safety criterion, Kesting, Treiber & Helbing 2007).
+Measured on the freeway (2026-12-13, 5 min, ``tools/trace_releases.py freeway``): in 59 of
+127 collisions with learned cars a learned car was angled ≥ 5° to its lane (cutting
+across), 58 of them rear-ends on a lane. These boxes mask straight on too: a car already
+angled across the lane line is steered back.
 """
 
 from __future__ import annotations
+
+import math
 
 import numpy as np
 import torch
@@ -22,7 +32,10 @@ import torch
 from kigras_sumo.route_guard import arc_checkpoints
 from kigras_sumo.tokens import TokenSet
 
-CHECK_S = 1.0  # checkpoints every 0.5 s up to this
+CHECK_S = 1.0  # checkpoints every 0.5 s up to this …
+FOLLOWER_S = 2.0  # … and up to this for boxes coming from behind beside the target,
+B_SAFE = 3.0  # … which must not have to brake harder than this (m/s²) for a cut-in …
+MIN_GAP_M = 1.0  # … nor come closer than this
 
 
 def box_shapes(ts: TokenSet) -> tuple[np.ndarray, ...]:
@@ -39,10 +52,10 @@ def box_shapes(ts: TokenSet) -> tuple[np.ndarray, ...]:
 
 def _near_boxes(ts: TokenSet, centre: torch.Tensor, speed: np.ndarray) -> torch.Tensor:
     """(B, N) indices (into the others, 0 … K−1) of the boxes that could be met within
-    CHECK_S: the N nearest, N the most any target has within speed · CHECK_S · 2 + 10 m
+    FOLLOWER_S: the N nearest, N the most any target has within speed · FOLLOWER_S · 2 + 30 m
     (padding: boxes that are masked or out of reach, harmless)."""
     dist = centre[:, 1:].norm(dim=-1)
-    reach = torch.as_tensor(2.0 * speed * CHECK_S + 10.0, dtype=torch.float32)[:, None]
+    reach = torch.as_tensor(2.0 * speed * FOLLOWER_S + 30.0, dtype=torch.float32)[:, None]
     inside = torch.as_tensor(ts.agent_mask[:, 1:]) & (dist <= reach)
     n = max(int(inside.sum(1).max()), 1)
     return torch.where(inside, dist, torch.full_like(dist, float("inf"))).argsort(1)[:, :n]
@@ -56,23 +69,62 @@ def _circles(centre: torch.Tensor, heading: torch.Tensor, length: torch.Tensor,
     return centre[..., None, :] + off[..., None] * unit
 
 
+def _rear(ts: TokenSet, centre: torch.Tensor, heading: torch.Tensor, width: torch.Tensor,
+          near: torch.Tensor) -> torch.Tensor:
+    """(B, N) bool: which of the near boxes come from behind beside the target — centre
+    behind its centre, heading within 45° of its heading, not straight behind it (an
+    overlap in width: a rear-end steering cannot fix)."""
+    c = torch.gather(centre[:, 1:], 1, near[..., None].expand(-1, -1, 2))
+    h = torch.gather(heading[:, 1:], 1, near)
+    beside = c[..., 1].abs() > 0.5 * (width[:, :1] + torch.gather(width[:, 1:], 1, near))
+    return (c[..., 0] < 0.0) & (torch.cos(h) > math.cos(math.radians(45.0))) & beside
+
+
+def _cut_in(points: torch.Tensor, heads: torch.Tensor, speed: np.ndarray,
+            ego_size: tuple[torch.Tensor, torch.Tensor], others: tuple[torch.Tensor, ...],
+            margin_m: float) -> torch.Tensor:
+    """(B, J, N) bool: yaw rates whose arc (centres ``points`` (B, J, K, 2), headings
+    ``heads`` (B, J, K)) puts the target in front of another box (centre, velocity
+    (B, N, 2), length, width (B, N), at constant velocity) so close that it would have to
+    brake harder than B_SAFE, or closer than MIN_GAP_M — MOBIL's safety criterion."""
+    centre, vel, length, width = others
+    e_len, e_wid = ego_size  # (B,)
+    t = torch.arange(1, points.shape[2] + 1, dtype=torch.float32) * 0.5
+    o = centre[:, :, None] + vel[:, :, None] * t[:, None]  # (B, N, K, 2)
+    dy = points[:, :, None, :, 1] - o[:, None, :, :, 1]  # (B, J, N, K)
+    side = (0.5 * (e_wid[:, None] + width) + margin_m)[:, None, :, None]
+    gap = (points[:, :, None, :, 0] - 0.5 * e_len[:, None, None, None]
+           - o[:, None, :, :, 0] - 0.5 * length[:, None, :, None])
+    passed = gap < -(e_len[:, None] + length)[:, None, :, None]
+    v = torch.as_tensor(speed, dtype=torch.float32)[:, None, None, None]
+    dv = (vel[:, None, :, None, 0] - v * torch.cos(heads)[:, :, None]).clamp_min(0.0)
+    need = dv * dv / (2.0 * (gap - MIN_GAP_M).clamp_min(0.1))
+    return ((dy.abs() < side) & ~passed & ((gap < MIN_GAP_M) | (need > B_SAFE))).any(-1)
+
+
 def steering_conflicts(ts: TokenSet, yaw_rates: np.ndarray, margin_m: float) -> torch.Tensor:
     """(B, J) bool: the yaw rates that would bring the target into another box within
-    1 s (never the straightest: a box it meets masks nothing)."""
+    CHECK_S, or cut in front of one coming from behind beside it within FOLLOWER_S
+    (:func:`_cut_in`). A box ahead that going straight meets too masks nothing (braking's
+    business); one from behind masks straight on too, so that a car already angled across
+    the lane line steers back."""
     centre, heading, length, width = (torch.as_tensor(a, dtype=torch.float32)
                                       for a in box_shapes(ts))
     speed = np.maximum(ts.agent_velocity[:, 0, 0].astype(np.float64), 0.0)
-    points, heads = arc_checkpoints(speed, np.zeros(len(speed)), yaw_rates, CHECK_S)
-    ego = _circles(points, heads, length[:, :1, None].expand(heads.shape),
-                   width[:, :1, None].expand(heads.shape))  # (B, J, K, 3, 2)
-    t = torch.arange(1, ego.shape[2] + 1, dtype=torch.float32) * 0.5  # (K,)
+    points, heads = arc_checkpoints(speed, np.zeros(len(speed)), yaw_rates, FOLLOWER_S)
+    k = round(CHECK_S / 0.5)
+    first = heads[:, :, :k]  # the CHECK_S part of the arc
+    ego = _circles(points[:, :, :k], first, length[:, :1, None].expand(first.shape),
+                   width[:, :1, None].expand(first.shape))  # (B, J, k, 3, 2)
+    t = torch.arange(1, k + 1, dtype=torch.float32) * 0.5  # (k,)
     near = _near_boxes(ts, centre, speed)  # (B, N) indices of the boxes within reach
+    rear = _rear(ts, centre, heading, width, near)  # (B, N)
     pick = lambda x: torch.gather(x[:, 1:], 1, near)  # noqa: E731 - (B, Ka) → (B, N)
     vel = torch.as_tensor(ts.agent_velocity[:, 1:], dtype=torch.float32)
     vel = torch.gather(vel, 1, near[..., None].expand(-1, -1, 2))
     c = torch.gather(centre[:, 1:], 1, near[..., None].expand(-1, -1, 2))
-    moved = c[:, :, None] + vel[:, :, None] * t[None, None, :, None]  # (B, N, K, 2)
-    n, k = moved.shape[1], moved.shape[2]
+    moved = c[:, :, None] + vel[:, :, None] * t[None, None, :, None]  # (B, N, k, 2)
+    n = moved.shape[1]
     w_o = pick(width)
     other = _circles(moved, pick(heading)[..., None].expand(-1, n, k),
                      pick(length)[..., None].expand(-1, n, k), w_o[..., None].expand(-1, n, k))
@@ -82,8 +134,9 @@ def steering_conflicts(ts: TokenSet, yaw_rates: np.ndarray, margin_m: float) -> 
         e = ego[:, :, step].reshape(ego.shape[0], -1, 2)  # (B, 3J, 2)
         o = other[:, :, step].reshape(ego.shape[0], -1, 2)  # (B, 3N, 2)
         d2 = (e * e).sum(-1)[..., None] + (o * o).sum(-1)[:, None] - 2.0 * e @ o.transpose(1, 2)
-        near_hit = (d2 < (reach * reach)[:, None]).reshape(e.shape[0], -1, 3, n, 3)
-        hit |= near_hit.any(4).any(2)
+        hit |= (d2 < (reach * reach)[:, None]).reshape(e.shape[0], -1, 3, n, 3).any(4).any(2)
+    hit |= _cut_in(points, heads, speed, (length[:, 0], width[:, 0]),
+                   (c, vel, pick(length), w_o), margin_m) & rear[:, None]
     hit &= torch.gather(torch.as_tensor(ts.agent_mask[:, 1:]), 1, near)[:, None, :]
-    straight = hit[:, [int(np.abs(yaw_rates).argmin())]]  # in the way of going straight:
-    return (hit & ~straight).any(-1)  # … braking's business, not steering's
+    straight = hit[:, [int(np.abs(yaw_rates).argmin())]] & ~rear[:, None]  # ahead, in the
+    return (hit & ~straight).any(-1)  # way of going straight: braking's business

@@ -211,3 +211,35 @@ def test_a_standing_car_is_made_to_go_unless_its_light_says_stop():
         guarded, _ = guard_logits(torch.zeros(1, len(VOCAB)), ts, CFG)
         allowed = accel[torch.isfinite(guarded[0]).numpy()]
         assert (allowed.min() > 0) == goes  # free road: only accelerations remain
+
+
+def test_a_lane_that_leaves_the_route_ends_in_a_stop_and_the_car_goes_back_to_sumo():
+    from kigras_sumo.sumo.controller import attach
+    from kigras_sumo.sumo.world import lane_end
+
+    with sumo_on("freeway") as (sim, controllers):
+        sim.route.add("r", ["BC", "CD"])  # BC_0 leads only to the off-ramp CR2
+        sim.vehicle.add("car", "r", departPos="600", departSpeed="12", departLane="0")
+        sim.vehicle.add("next", "r", departPos="600", departSpeed="12", departLane="1")
+        sim.simulationStep()
+        cache: dict = {}
+        length = sim.lane.getLength("BC_0")
+        left = length - sim.vehicle.getLanePosition("car")
+        assert abs(lane_end(sim, "car", ("BC", "CD"), cache) - left) < 1e-6
+        assert lane_end(sim, "next", ("BC", "CD"), cache) == np.inf  # BC_1 leads on to CD
+        assert lane_end(sim, "car", ("AB", "BC"), cache) == np.inf  # not its route's edge
+        assert lane_end(sim, "car", None, cache) == np.inf  # the route's last edge
+        sim.vehicle.remove("next")
+        sim.vehicle.setLaneChangeMode("car", 0)  # SUMO would leave BC_0 before the takeover
+        speed_only = replace(CFG, keep_route=False, steer_clear=False)
+        ctl = attach(sim, _steering_model(0.0, accel=1.0), ids="car", guard=speed_only,
+                     sampling=GREEDY, lane_end_s=3.0)
+        controllers.append(ctl)
+        ends = []
+        for _ in range(400):
+            sim.simulationStep()
+            if "car" in ctl.driven:
+                ends.append(length - sim.vehicle.getLanePosition("car"))
+        assert ctl.counters.releases == {"lane_end": 1}
+        assert 0.0 <= min(ends) < 5.0  # it stopped at the end of BC_0, not on the ramp
+        assert "car" in sim.vehicle.getIDList() and sim.vehicle.getRoadID("car") == "BC"

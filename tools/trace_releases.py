@@ -4,7 +4,9 @@
         [--takeover 0.5] [--out F]
 
 Runs the scenario like ``kigras-sumo run`` (libsumo, collision checks, no outputs) and
-records every release that is not ``route_end`` — time, cause, the car's CTRA state and
+records every SUMO collision with a driven car (type, collider and victim, L = learned,
+S = SUMO-driven, speeds, the learned car's state) and every release that is not
+``route_end`` — time, cause, the car's CTRA state and
 last action, the lane and edge SUMO put it on, its route — and, at the end, every driven
 car still standing: its lane, next signal, SUMO leader and waiting time. This is how the
 guard's rules were found (docs/benchmarks.md, "The full guard"): read the first releases
@@ -34,7 +36,17 @@ def _state(sim, ctl, vid: str) -> dict:
             "lane": sim.vehicle.getLaneID(vid), "road": sim.vehicle.getRoadID(vid)}
 
 
-def trace(scenario: str, end: float, guard: bool, seed: int, takeover: float) -> dict:
+def _collision(sim, ctl, c) -> dict:
+    """One SUMO collision involving a driven car: who hit whom, where, how fast."""
+    return {"t": sim.simulation.getTime(), "type": c.type, "lane": c.lane,
+            "pos": round(c.pos, 1), "collider": c.collider, "victim": c.victim,
+            "collider_driven": c.collider in ctl.driven, "victim_driven": c.victim in ctl.driven,
+            "collider_speed": round(c.colliderSpeed, 2), "victim_speed": round(c.victimSpeed, 2),
+            "driven": [_state(sim, ctl, v) for v in (c.collider, c.victim) if v in ctl.driven]}
+
+
+def trace(scenario: str, end: float, guard: bool, seed: int, takeover: float,
+          extra: tuple[str, ...] = ()) -> dict:
     import libsumo as sim
 
     from kigras_sumo.guard import GuardConfig
@@ -43,7 +55,7 @@ def trace(scenario: str, end: float, guard: bool, seed: int, takeover: float) ->
 
     cfg = ROOT / "scenarios" / scenario / f"{scenario}.sumocfg"
     sim.start(["sumo", "-c", str(cfg), "--seed", str(seed), "--no-step-log", "true",
-               "--no-warnings", "true", *COLLISIONS])
+               "--no-warnings", "true", *COLLISIONS, *extra])
     ctl = attach(sim, guard=GuardConfig() if guard else None, fraction=takeover, seed=seed)
     released, plain = [], ctl.release
 
@@ -53,9 +65,17 @@ def trace(scenario: str, end: float, guard: bool, seed: int, takeover: float) ->
         plain(vid, cause)
 
     ctl.release = logged
+    collisions, seen = [], set()
     try:
         while sim.simulation.getTime() < end - 1e-9:
             sim.simulationStep()
+            now = {}
+            for c in sim.simulation.getCollisions():
+                now[frozenset((c.collider, c.victim))] = c
+            collisions += [_collision(sim, ctl, c) for pair, c in now.items()
+                           if pair not in seen and (c.collider in ctl.driven
+                                                    or c.victim in ctl.driven)]
+            seen = set(now)
         standing = [{**_state(sim, ctl, v), "waiting_s": sim.vehicle.getWaitingTime(v),
                      "next_signal": [s[3] for s in sim.vehicle.getNextTLS(v)[:1]],
                      "sumo_leader": sim.vehicle.getLeader(v, 100.0)}
@@ -65,8 +85,11 @@ def trace(scenario: str, end: float, guard: bool, seed: int, takeover: float) ->
         ctl.detach()
         sim.simulationStep()
         sim.close()
+    kinds = Counter(f"{c['type']}:{'L' if c['collider_driven'] else 'S'}"
+                    f"->{'L' if c['victim_driven'] else 'S'}" for c in collisions)
     return {"releases": releases, "by_cause": dict(Counter(r["cause"] for r in released)),
-            "released": released, "standing_at_end": standing}
+            "collisions_by_kind": dict(kinds), "collisions": collisions, "released": released,
+            "standing_at_end": standing}
 
 
 def main() -> int:
@@ -77,10 +100,14 @@ def main() -> int:
     ap.add_argument("--seed", type=int, default=0)
     ap.add_argument("--takeover", type=float, default=0.5)
     ap.add_argument("--out", type=Path)
+    ap.add_argument("--sumo-args", default="", help="more SUMO options, e.g. "
+                    "'--lateral-resolution 0.8'")
     args = ap.parse_args()
-    result = trace(args.scenario, args.end, not args.no_guard, args.seed, args.takeover)
+    result = trace(args.scenario, args.end, not args.no_guard, args.seed, args.takeover,
+                   tuple(args.sumo_args.split()))
     emit({"tool": "trace_releases", "machine": machine(), "scenario": args.scenario,
-          "end_s": args.end, "guard": not args.no_guard, "seed": args.seed, **result}, args.out)
+          "end_s": args.end, "guard": not args.no_guard, "seed": args.seed,
+          "sumo_args": args.sumo_args, **result}, args.out)
     return 0
 
 

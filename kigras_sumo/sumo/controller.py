@@ -32,17 +32,15 @@ from kigras_sumo.kinematics import ctra_step
 from kigras_sumo.kvcache import TemporalCache
 from kigras_sumo.rollout import token_batch
 from kigras_sumo.sampling import SamplingConfig, sample
-from kigras_sumo.sumo.handback import put_back, restore_route
+from kigras_sumo.sumo.handback import put_back, release_cause, restore_route
 from kigras_sumo.sumo.right_of_way import approaches, learned_give_way
 from kigras_sumo.sumo.world import (
+    lane_end,
     lane_leaders,
     lanes_of_route,
-    off_network,
-    outside_lane,
     read_agents,
     read_signals,
     speed_lookup,
-    stuck,
 )
 from kigras_sumo.tokens import StaticMap, build_tokens
 
@@ -63,12 +61,14 @@ class TakeoverConfig:
     speed_factor: float = 10.0
     offroad_m: float = 2.0  # release once the box is this far outside its lane
     stuck_s: float = 120.0  # … or once it has stood this long not at a red light (0: never)
+    lane_end_s: float = 10.0  # … or this long at the end of a lane off its route (0: never)
 
     def __post_init__(self) -> None:
         if not 0.0 <= self.fraction <= 1.0 or self.history_s < DT_MODEL or self.capacity < 1:
             raise ValueError("TakeoverConfig: 0 ≤ fraction ≤ 1, history ≥ 0.5 s, capacity ≥ 1")
-        if self.offroad_m <= 0 or self.stuck_s < 0:
-            raise ValueError("TakeoverConfig: offroad_m must be positive, stuck_s ≥ 0")
+        if self.offroad_m <= 0 or self.stuck_s < 0 or self.lane_end_s < 0:
+            raise ValueError("TakeoverConfig: offroad_m must be positive, stuck_s and "
+                             "lane_end_s ≥ 0")
 
 
 @dataclass
@@ -86,6 +86,12 @@ class _Driven:
     lane_change_mode: int
     speed_factor: float
     lanes: tuple | None = None  # (route index, lane rows of the rest of the route)
+
+    @property
+    def route_step(self) -> tuple[str, str] | None:
+        """The current edge of its route and the next (None on the last)."""
+        i = self.route_index
+        return (self.route[i], self.route[i + 1]) if i + 1 < len(self.route) else None
 
 
 @dataclass
@@ -134,6 +140,7 @@ class KigrasController:
         self._static: dict = {}  # vehicle id → length, width, type (read once)
         self._lane_width: dict[str, float] = {}
         self._links: dict = {}  # junction connections and their foes, read once
+        self._leads_to: dict = {}  # lane → the edges it leads to, read once
 
     # -- the step listener ------------------------------------------------------------
     def step(self, t: float = 0.0) -> bool:
@@ -292,6 +299,10 @@ class KigrasController:
         give = learned_give_way(
             self.sim, approaches(self.sim, vids, speed_lookup(world, index), self._links),
             self._links)
+        for v in vids:  # the end of a lane that leaves the route: wait there, as SUMO's do
+            end = lane_end(self.sim, v, self.driven[v].route_step, self._leads_to)
+            if end < give.get(v, np.inf):
+                give[v] = end
         return lane_leaders(self.sim, vids, world, index, decel=self.guard.decel,
                             give_way=give)
 
@@ -306,21 +317,15 @@ class KigrasController:
 
     # -- release -------------------------------------------------------------------------
     def _release_checks(self) -> None:
+        caches = (self._lane_width, self._leads_to)
         for vid, car in list(self.driven.items()):
             edge = self.sim.vehicle.getRoadID(vid)
             if edge in car.route[car.route_index:]:
                 car.route_index = car.route.index(edge, car.route_index)
-            lane = self.sim.vehicle.getLaneID(vid)
-            if not lane:
-                if off_network(self.sim, vid, self.takeover.offroad_m):
-                    self.release(vid, "lost_lane")
-            elif outside_lane(self.sim, vid, lane, car.width, self._lane_width) > \
-                    self.takeover.offroad_m:
-                self.release(vid, "offroad")
-            elif edge == car.route[-1]:
-                self.release(vid, "route_end")
-            elif self.takeover.stuck_s and stuck(self.sim, vid, self.takeover.stuck_s):
-                self.release(vid, "stuck")  # SUMO's junction logic takes over
+            cause = release_cause(self.sim, vid, car.width, car.route[-1], car.route_step,
+                                  self.takeover, caches)
+            if cause is not None:
+                self.release(vid, cause)
 
     def release(self, vid: str, cause: str) -> None:
         """Hand ``vid`` back to SUMO (its route, speed and lane-change modes restored)."""

@@ -1,7 +1,9 @@
 """``kigras-sumo run``: a scenario with learned drivers, its outputs and a summary.
 
 SUMO runs under libsumo with collision detection that sees moved vehicles
-(``--collision.action warn --collision.check-junctions --collision.mingap-factor 0``) and
+(``--collision.action warn --collision.check-junctions --collision.mingap-factor 0``),
+with sublanes of SUBLANE_M (``--lateral-resolution``: SUMO's drivers see learned cars
+across lane lines), and
 writes FCD (with acceleration) and tripinfo into the output directory; the controller
 takes over the selected vehicles; ``DIR/summary.json`` reports what happened.
 """
@@ -25,14 +27,25 @@ from kigras_sumo.sumo.stats import RunStats, trip_summary
 
 COLLISIONS = ["--collision.action", "warn", "--collision.check-junctions", "true",
               "--collision.mingap-factor", "0"]
+SUBLANE_M = 0.8  # SUMO's sublane resolution (m) by default: its drivers see learned ones
+# where they are — with whole lanes a learned car across a lane line is seen in one lane
+# only, and SUMO's drivers in the other rear-end it or change lanes into it (measured on
+# the freeway, 5 min, guard on: 85 collisions with learned cars with whole lanes, 41 at
+# 0.8 m; docs/benchmarks.md, "Lanes and sublanes")
+
+
+def sublane_args(resolution: float | None) -> list[str]:
+    """SUMO options for a sublane resolution in m (None or 0: whole lanes)."""
+    return ["--lateral-resolution", str(resolution)] if resolution else []
 
 
 def run_command(cfg: Path, out: Path, seed: int, end: float | None, gui: bool,
-                fcd: bool = True) -> list[str]:
+                fcd: bool = True, sublane: float | None = SUBLANE_M) -> list[str]:
     out = out.resolve()  # SUMO may resolve relative output paths against the config's folder
     cmd = ["sumo-gui" if gui else "sumo", "-c", str(cfg), "--seed", str(seed),
            "--step-length", str(DT_LOG), "--no-step-log", "true", "--no-warnings", "true",
-           "--tripinfo-output", str(out / "tripinfo.xml"), *COLLISIONS]
+           "--tripinfo-output", str(out / "tripinfo.xml"), *COLLISIONS,
+           *sublane_args(sublane)]
     if fcd:
         cmd += ["--fcd-output", str(out / "fcd.xml"), "--fcd-output.acceleration", "true"]
     return cmd + (["--end", str(end)] if end is not None else [])
@@ -41,15 +54,16 @@ def run_command(cfg: Path, out: Path, seed: int, end: float | None, gui: bool,
 def run(cfg: Path, out: Path, model, takeover: TakeoverConfig, end: float | None = None,
         gui: bool = False, progress: Callable[[float], None] | None = None,
         sampling: SamplingConfig = SamplingConfig(), fcd: bool = True,
-        guard: GuardConfig | None = None) -> dict:
-    """Run the scenario to ``end`` (or its own end); returns (and writes) the summary."""
+        guard: GuardConfig | None = None, sublane: float | None = SUBLANE_M) -> dict:
+    """Run the scenario to ``end`` (or its own end); returns (and writes) the summary.
+    ``sublane``: SUMO's lateral resolution, m (None: whole lanes)."""
     import libsumo as sim
 
     out.mkdir(parents=True, exist_ok=True)
     net = read_network(network_of(cfg))
     if gui:
         import traci as sim  # noqa: F811 - sumo-gui needs traci
-    sim.start(run_command(cfg, out, takeover.seed, end, gui, fcd))
+    sim.start(run_command(cfg, out, takeover.seed, end, gui, fcd, sublane))
     ctl = KigrasController(sim, model, net, takeover, sampling, guard)
     add_listener(sim, ctl)
     stats = RunStats()
@@ -74,7 +88,8 @@ def run(cfg: Path, out: Path, model, takeover: TakeoverConfig, end: float | None
                **stats.summary(ctl.counters.releases),
                "trips": trip_summary(out / "tripinfo.xml", ctl.counters.ids),
                "guard": asdict(guard) if guard else None, "guarded_decisions": ctl.counters.guarded,
-               "takeover": asdict(takeover), "sampling": asdict(sampling)}
+               "takeover": asdict(takeover), "sampling": asdict(sampling),
+               "sublane_m": sublane or None}
     with atomic_write(out / "summary.json", "w") as f:
         json.dump(summary, f, indent=2)
     return summary

@@ -142,6 +142,25 @@ def _stop_line(tls: list, v: float, decel: float) -> float:
     return np.inf
 
 
+def lane_end(sim, vid: str, step: tuple[str, str] | None, cache: dict[str, set[str]]
+             ) -> float:
+    """Distance (m) from ``vid``'s front bumper to the end of its lane where that lane, of
+    the route's current edge ``step[0]``, does not lead to its next edge ``step[1]`` (an
+    exit-only lane, a lane that ends); inf where it does, on a junction's internal lane,
+    off the route's current edge, on the route's last edge (``step`` None).
+    SUMO's own drivers wait there for a gap to change lanes; a learned one that reached
+    it at speed had to swerve (measured on the freeway, whose acceleration lane leads
+    only to the off-ramp). ``cache``: lane → the edges it leads to, kept by the caller."""
+    lane = sim.vehicle.getLaneID(vid)
+    if step is None or not lane or lane.rsplit("_", 1)[0] != step[0]:
+        return np.inf
+    if lane not in cache:
+        cache[lane] = {link[0].rsplit("_", 1)[0] for link in sim.lane.getLinks(lane)}
+    if step[1] in cache[lane]:
+        return np.inf
+    return max(sim.lane.getLength(lane) - sim.vehicle.getLanePosition(vid), 0.0)
+
+
 def stuck(sim, vid: str, after_s: float) -> bool:
     """Whether ``vid`` has stood for ``after_s`` seconds, and not before a red or yellow
     light: a deadlock a learned driver will not leave (two boxes locked at a junction)."""

@@ -1,0 +1,90 @@
+"""Steering clear (side guard): boxes beside, gap acceptance behind; and the guard's care
+for the yaw-rate marginal and for the route known ahead."""
+
+from dataclasses import replace
+
+import numpy as np
+import torch
+
+from kigras_sumo.actions import ActionVocab
+from kigras_sumo.data.carfollowing import LANE_WIDTH, FollowingPair, pair_scene
+from kigras_sumo.guard import GuardConfig, keep_yaw_marginal
+from kigras_sumo.route_guard import route_violation
+from kigras_sumo.side_guard import steering_conflicts
+from kigras_sumo.tokens import StaticMap, WorldState, build_tokens
+from kigras_sumo.types import AgentType
+
+VOCAB = ActionVocab()
+W = VOCAB.yaw_rate_values
+CFG = GuardConfig()
+STRAIGHT = int(np.abs(W).argmin())
+
+
+def _tokens(cars: list[tuple[float, float, float, float]]):
+    """Tokens of car 0 on the straight three-lane road (lane centres y = −3.7, 0, 3.7);
+    ``cars``: (x, y, heading rad, speed m/s) box centres, 4.5 × 1.8 m; all lanes on route."""
+    scene = pair_scene(FollowingPair("p", np.zeros(3), np.zeros(3), np.full(3, 500.0),
+                                     np.zeros(3), 4.5, 1.8, 4.5, 1.8))
+    a = np.array(cars, dtype=np.float64)
+    n = len(a)
+    world = WorldState(xy=a[:, :2], yaw=a[:, 2], speed=a[:, 3], length=np.full(n, 4.5),
+                       width=np.full(n, 1.8), agent_type=np.full(n, AgentType.VEHICLE, np.int8),
+                       valid=np.ones(n, bool))
+    return build_tokens(world, np.array([0]), StaticMap.build(scene.roadmap),
+                        scene.signals[:, 0], np.ones((1, 3), bool))
+
+
+def _conflicts(cars) -> np.ndarray:
+    return steering_conflicts(_tokens(cars), W, CFG.steer_margin_m)[0].numpy()
+
+
+def test_a_car_beside_masks_the_yaw_rates_that_drift_into_it_and_not_straight_on():
+    hit = _conflicts([(0.0, 0.0, 0.0, 10.0), (0.0, LANE_WIDTH, 0.0, 10.0)])
+    assert not hit[STRAIGHT]
+    assert hit[W > 0.5].all() and not hit[W < 0].any()  # left, where it is, only
+
+
+def test_a_faster_car_coming_from_behind_in_the_next_lane_keeps_the_car_in_its_lane():
+    fast = _conflicts([(0.0, 0.0, 0.0, 10.0), (-20.0, LANE_WIDTH, 0.0, 20.0)])
+    slow = _conflicts([(0.0, 0.0, 0.0, 10.0), (-12.0, LANE_WIDTH, 0.0, 5.0)])
+    assert not fast[STRAIGHT] and fast[(W > 0.2) & (W < 0.6)].all()  # no cutting in
+    assert not slow[(W > 0.0) & (W < 0.6)].any()  # a slower one leaves the gap open
+    alone = _conflicts([(0.0, 0.0, 0.0, 10.0)])
+    assert not alone.any()
+
+
+def test_a_car_angled_into_the_next_lane_in_front_of_a_faster_one_steers_back():
+    cars = [(0.0, 1.0, np.radians(10.0), 15.0), (-10.0, LANE_WIDTH, 0.0, 25.0)]
+    hit = _conflicts(cars)
+    assert hit[STRAIGHT] and hit[W > 0].all()  # straight on crosses into its way
+    assert not hit[W < -0.2].all()  # steering back right stays open
+
+
+def test_a_car_straight_behind_masks_nothing_steering_cannot_fix_a_rear_end():
+    hit = _conflicts([(0.0, 0.0, 0.0, 5.0), (-8.0, 0.0, 0.0, 20.0)])
+    assert not hit.any()
+
+
+def test_masked_accelerations_keep_each_yaw_rates_probability():
+    gen = torch.Generator().manual_seed(0)
+    logits = torch.randn(2, len(VOCAB), generator=gen) * 3.0
+    unsafe = torch.zeros(2, len(VOCAB), dtype=torch.bool)
+    unsafe[0, : len(VOCAB) // 2] = True  # the lower half of the accelerations
+    unsafe[0, :VOCAB.num_yaw_rate] = False  # … except the strongest braking
+    out = keep_yaw_marginal(logits, unsafe, VOCAB)
+    marginal = lambda x: torch.softmax(x, -1).reshape(  # noqa: E731
+        2, VOCAB.num_accel, VOCAB.num_yaw_rate).sum(1)
+    torch.testing.assert_close(marginal(out), marginal(logits))
+    assert torch.isinf(out[unsafe]).all() and torch.isfinite(out[~unsafe]).all()
+    torch.testing.assert_close(out[1], logits[1])  # nothing masked: unchanged
+
+
+def test_route_keeping_leaves_checkpoints_beyond_the_route_known_ahead_unchecked():
+    ts = _tokens([(0.0, 0.0, 0.0, 20.0)])
+    ahead = ts.map_vectors[..., 2] > 15.0  # the pieces ahead stop at 15 m, those behind not
+    cut = replace(ts, vector_mask=ts.vector_mask & ~ahead)
+    viol, _ = route_violation(cut, W, CFG.route_margin_m, CFG.route_heading_deg,
+                              CFG.route_horizon_s)
+    assert viol[0, STRAIGHT] == 0.0  # at 20 m/s it passes the last piece in 0.75 s
+    assert (viol[0, (np.abs(W) > 0.45) & (np.abs(W) < 0.6)] > 0).all()  # leaving the lane
+    # before the last piece (at the 0.5 s checkpoint) still counts
