@@ -199,8 +199,12 @@ def _longitudinal(ts: TokenSet, v: np.ndarray, cfg: GuardConfig, vocab: ActionVo
     # standing — from rest on a free road 66 % of its rollouts still stand after 10 s);
     # a bend ahead slows the start, it does not forbid it (a roundabout's entry: 4.6 m/s)
     smallest_go = float(vocab.accel_values[vocab.accel_values > 0].min())
+    # red or yellow ahead: in the tokens alone; in SUMO its stop lines are among the
+    # ``leaders`` already, and the tokens would hold a car inside the junction whose own
+    # lane turned red (measured at the arterial: such cars stood there and locked it)
+    held = red_ahead(ts) if leaders is None else np.zeros(len(v), bool)
     restart = torch.as_tensor((v < cfg.restart_below) & (clear >= cfg.restart_clear)
-                              & (a_max >= smallest_go) & ~red_ahead(ts))
+                              & (a_max >= smallest_go) & ~held)
     return unsafe | (restart[:, None] & (accel[None] <= 0.0))
 
 

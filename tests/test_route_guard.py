@@ -211,6 +211,11 @@ def test_a_standing_car_is_made_to_go_unless_its_light_says_stop():
         guarded, _ = guard_logits(torch.zeros(1, len(VOCAB)), ts, CFG)
         allowed = accel[torch.isfinite(guarded[0]).numpy()]
         assert (allowed.min() > 0) == goes  # free road: only accelerations remain
+        # in SUMO the stop lines come as leaders: the tokens' red no longer holds a car
+        # (inside a junction its own lane shows red)
+        sumo, _ = guard_logits(torch.zeros(1, len(VOCAB)), ts, CFG,
+                               leaders=(np.array([np.inf]), np.zeros(1)))
+        assert accel[torch.isfinite(sumo[0]).numpy()].min() > 0
 
 
 def test_a_lane_that_leaves_the_route_ends_in_a_stop_and_the_car_goes_back_to_sumo():

@@ -46,7 +46,8 @@ def _collision(sim, ctl, c) -> dict:
 
 
 def trace(scenario: str, end: float, guard: bool, seed: int, takeover: float,
-          extra: tuple[str, ...] = ()) -> dict:
+          extra: tuple[str, ...] = (), options: dict | None = None) -> dict:
+    """``extra``: more SUMO options; ``options``: GuardConfig and TakeoverConfig fields."""
     import libsumo as sim
 
     from kigras_sumo.guard import GuardConfig
@@ -56,7 +57,11 @@ def trace(scenario: str, end: float, guard: bool, seed: int, takeover: float,
     cfg = ROOT / "scenarios" / scenario / f"{scenario}.sumocfg"
     sim.start(["sumo", "-c", str(cfg), "--seed", str(seed), "--no-step-log", "true",
                "--no-warnings", "true", *COLLISIONS, *extra])
-    ctl = attach(sim, guard=GuardConfig() if guard else None, fraction=takeover, seed=seed)
+    fields = set(GuardConfig.__dataclass_fields__)
+    opts = options or {}
+    cfg_guard = GuardConfig(**{k: v for k, v in opts.items() if k in fields})
+    ctl = attach(sim, guard=cfg_guard if guard else None, fraction=takeover, seed=seed,
+                 **{k: v for k, v in opts.items() if k not in fields})
     released, plain = [], ctl.release
 
     def logged(vid: str, cause: str) -> None:
@@ -102,12 +107,16 @@ def main() -> int:
     ap.add_argument("--out", type=Path)
     ap.add_argument("--sumo-args", default="", help="more SUMO options, e.g. "
                     "'--lateral-resolution 0.8'")
+    ap.add_argument("--set", action="append", default=[], metavar="FIELD=VALUE",
+                    help="a GuardConfig or TakeoverConfig field, e.g. lane_end_s=0")
     args = ap.parse_args()
+    import ast
+    options = {k: ast.literal_eval(v) for k, v in (kv.split("=", 1) for kv in args.set)}
     result = trace(args.scenario, args.end, not args.no_guard, args.seed, args.takeover,
-                   tuple(args.sumo_args.split()))
+                   tuple(args.sumo_args.split()), options)
     emit({"tool": "trace_releases", "machine": machine(), "scenario": args.scenario,
           "end_s": args.end, "guard": not args.no_guard, "seed": args.seed,
-          "sumo_args": args.sumo_args, **result}, args.out)
+          "sumo_args": args.sumo_args, "set": options, **result}, args.out)
     return 0
 
 

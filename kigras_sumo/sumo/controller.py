@@ -60,8 +60,8 @@ class TakeoverConfig:
     capacity: int = 2048
     speed_factor: float = 10.0
     offroad_m: float = 2.0  # release once the box is this far outside its lane
-    stuck_s: float = 120.0  # … or once it has stood this long not at a red light (0: never)
-    lane_end_s: float = 10.0  # … or this long at the end of a lane off its route (0: never)
+    stuck_s: float = 60.0  # … or once it has stood this long not at a red light (0: never)
+    lane_end_s: float = 10.0  # … or this long at the end of a lane off its route (0: no stop)
 
     def __post_init__(self) -> None:
         if not 0.0 <= self.fraction <= 1.0 or self.history_s < DT_MODEL or self.capacity < 1:
@@ -299,9 +299,9 @@ class KigrasController:
         give = learned_give_way(
             self.sim, approaches(self.sim, vids, speed_lookup(world, index), self._links),
             self._links)
-        for v in vids:  # the end of a lane that leaves the route: wait there, as SUMO's do
-            end = lane_end(self.sim, v, self.driven[v].route_step, self._leads_to)
-            if end < give.get(v, np.inf):
+        for v in vids if self.takeover.lane_end_s else ():  # the end of a lane that leaves
+            end = lane_end(self.sim, v, self.driven[v].route_step, self._leads_to)  # the
+            if end < give.get(v, np.inf):  # route: wait there, as SUMO's drivers do
                 give[v] = end
         return lane_leaders(self.sim, vids, world, index, decel=self.guard.decel,
                             give_way=give)
