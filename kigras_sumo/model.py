@@ -86,6 +86,26 @@ class StepBatch:
     def shape(self) -> tuple[int, int]:
         return tuple(self.prev.shape)
 
+    def trimmed(self) -> StepBatch:
+        """The same batch without the trailing agent and map slots that no sequence uses
+        (padding: masked keys change nothing, so the scene tokens are the same). In SUMO
+        most of the 32 agent slots are empty — 12 % filled on the benchmark's city —, and
+        attention costs the square of the slots."""
+        ka = _used(self.agent_mask)
+        m = _used(self.map_mask)
+        return StepBatch(self.agent_vectors[:, :, :ka], self.agent_velocity[:, :, :ka],
+                         self.agent_type[:, :, :ka], self.agent_mask[:, :, :ka],
+                         self.map_vectors[:, :, :m], self.vector_mask[:, :, :m],
+                         self.map_type[:, :, :m], self.map_signal[:, :, :m],
+                         self.map_on_route[:, :, :m], self.map_mask[:, :, :m], self.prev,
+                         self.step_mask)
+
+
+def _used(mask: torch.Tensor) -> int:
+    """1 + the last slot (last axis of ``mask`` (B, T, K)) valid anywhere; at least 1."""
+    used = mask.reshape(-1, mask.shape[-1]).any(0).nonzero()
+    return int(used[-1]) + 1 if len(used) else 1
+
 
 def _mlp(d_in: int, d: int) -> nn.Sequential:
     return nn.Sequential(nn.Linear(d_in, d), nn.LayerNorm(d), nn.ReLU(), nn.Linear(d, d))
@@ -213,6 +233,7 @@ class KigrasModel(nn.Module):
         return torch.cat(parts)
 
     def _encode(self, b: StepBatch) -> torch.Tensor:
+        b = b.trimmed()
         bt = b.prev.shape
         flat = lambda x: x.reshape(-1, *x.shape[2:])  # (B, T, …) → (B·T, …)  # noqa: E731
         agents = self.agent_encoder(flat(b.agent_vectors), flat(b.agent_mask)[..., None]

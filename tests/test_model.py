@@ -83,3 +83,24 @@ def test_chunked_inference_encoding_equals_one_pass():
         whole = model._encode(b)
         chunked = model.encode(b)
     torch.testing.assert_close(chunked, whole, atol=1e-6, rtol=1e-6)
+
+
+def test_padding_slots_nobody_uses_are_trimmed_without_changing_the_scene_tokens(
+        monkeypatch):
+    torch.manual_seed(0)
+    model = KigrasModel(ModelConfig(d_model=16, heads=2, fusion_layers=2, temporal_layers=1))
+    b = random_batch(4, 2, ka=9, m=11)
+    pad = dict(b.__dict__)
+    pad["agent_mask"] = b.agent_mask.clone()
+    pad["agent_mask"][..., 6:] = False  # slots 6 … 8 empty in every sequence …
+    pad["agent_mask"][..., 0] = True
+    pad["map_mask"] = b.map_mask.clone()
+    pad["map_mask"][..., 8:] = False  # … and map slots 8 … 10
+    padded = StepBatch(**pad)
+    small = padded.trimmed()
+    assert small.agent_mask.shape[-1] <= 6 and small.map_mask.shape[-1] <= 8
+    with torch.no_grad():
+        trimmed = model._encode(padded)
+        monkeypatch.setattr(StepBatch, "trimmed", lambda self: self)
+        full = model._encode(padded)
+    torch.testing.assert_close(trimmed, full, atol=1e-5, rtol=1e-5)

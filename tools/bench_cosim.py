@@ -1,7 +1,7 @@
 """Benchmark the SUMO plugin on a city-size scenario; prints JSON.
 
     python tools/bench_cosim.py [--grid 10] [--driven 0,100,500,1000] [--window 30]
-                                [--warmup 400] [--model PATH] [--out F]
+                                [--warmup 400] [--model PATH] [--guard] [--sublane M] [--out F]
 
 Builds (once, cached under ``out/bench_city``) a ``netgenerate`` grid of N × N signalised
 junctions (200 m blocks, 2 lanes per direction, 50 km/h) and ``randomTrips`` demand that
@@ -55,21 +55,22 @@ def make_city(folder: Path, n: int, period: float) -> Path:
     return cfg
 
 
-def run_once(cfg: Path, net, model, driven: int | None, warmup: float, window: float) -> dict:
+def run_once(cfg: Path, net, model, driven: int | None, warmup: float, window: float,
+             guard=None, sublane: float | None = None) -> dict:
     """One libsumo run: warm up, attach (unless ``driven`` is None), time the window."""
     import libsumo as sim
 
     from kigras_sumo.sumo.controller import KigrasController, TakeoverConfig, add_listener
-    from kigras_sumo.sumo.run import COLLISIONS
+    from kigras_sumo.sumo.run import COLLISIONS, sublane_args
 
-    sim.start(["sumo", "-c", str(cfg), "--seed", "0", *COLLISIONS])
+    sim.start(["sumo", "-c", str(cfg), "--seed", "0", *COLLISIONS, *sublane_args(sublane)])
     try:
         while sim.simulation.getTime() < warmup - 1e-9:
             sim.simulationStep()
         ctl = None
         if driven is not None:
             ctl = KigrasController(sim, model, net, TakeoverConfig(
-                fraction=1.0 if driven else 0.0, capacity=max(driven, 1)))
+                fraction=1.0 if driven else 0.0, capacity=max(driven, 1)), guard=guard)
             add_listener(sim, ctl)
         for _ in range(50):  # takeover needs 1 s of history; not timed (plain SUMO too)
             sim.simulationStep()
@@ -102,21 +103,29 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--window", type=float, default=30.0, help="timed simulated seconds")
     p.add_argument("--warmup", type=float, default=400.0, help="plain-SUMO seconds first")
     p.add_argument("--model", type=Path)
+    p.add_argument("--guard", action="store_true", help="with the safety guard (as run --guard)")
+    p.add_argument("--sublane", type=float, default=None, metavar="M",
+                   help="SUMO's lateral resolution (default: whole lanes), plain SUMO too")
     p.add_argument("--out", type=Path)
     args = p.parse_args(argv)
+    from kigras_sumo.guard import GuardConfig
+
+    guard = GuardConfig() if args.guard else None
     from kigras_sumo.data.sumo_network import read_network
     from kigras_sumo.load import load_model
 
     cfg = make_city(ROOT / "out" / "bench_city" / f"grid{args.grid}", args.grid, args.period)
     net, model = read_network(cfg.parent / "city.net.xml"), load_model(args.model)
-    plain = run_once(cfg, net, model, None, args.warmup, args.window)
+    plain = run_once(cfg, net, model, None, args.warmup, args.window, sublane=args.sublane)
     runs = {}
     for n in (int(x) for x in args.driven.split(",")):
-        runs[str(n)] = r = run_once(cfg, net, model, n, args.warmup, args.window)
+        runs[str(n)] = r = run_once(cfg, net, model, n, args.warmup, args.window, guard,
+                                    args.sublane)
         r["wall_vs_plain_sumo"] = r["wall_s"] / plain["wall_s"]
         print(f"driven {n}: {r}", file=sys.stderr)
     emit({"benchmark": "cosim", "machine": machine(), "grid": args.grid,
           "lanes": len(net.roadmap.lane_ids), "window_s": args.window, "warmup_s": args.warmup,
+          "guard": args.guard, "sublane_m": args.sublane,
           "plain_sumo": plain, "driven": runs}, args.out)
     return 0
 
