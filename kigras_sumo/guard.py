@@ -132,42 +132,17 @@ def guard_logits(logits: torch.Tensor, ts: TokenSet, cfg: GuardConfig,
     the leader along the vehicle's lanes beyond the tokens' 50 m, red lights, give-way
     lines; the slower safe speed of the two rules."""
     v = ts.agent_velocity[:, 0, 0].astype(np.float64)
-    speed = _longitudinal(ts, v, cfg, vocab, leaders).to(logits.device)
-    steer = _turning_on_the_spot(v, cfg, vocab, logits.device)
+    unsafe = _longitudinal(ts, v, cfg, vocab, leaders).to(logits.device)
+    unsafe |= _turning_on_the_spot(v, cfg, vocab, logits.device)
     lateral = _lateral(ts, cfg, vocab)
     if lateral is not None:
-        steer |= lateral.to(logits.device).repeat(1, vocab.num_accel)
-    unsafe = speed | steer
+        unsafe |= lateral.to(logits.device).repeat(1, vocab.num_accel)
     # rules that leave nothing (steering back needs a turn the speed does not allow):
     # brake hard, straight on
     stop = int(vocab.token(0, int(np.abs(vocab.yaw_rate_values).argmin())))
-    left_nothing = unsafe.all(-1)
-    unsafe[:, stop] &= ~left_nothing
+    unsafe[:, stop] &= ~unsafe.all(-1)
     removed = (torch.softmax(logits.float(), -1) * unsafe).sum(-1)
-    out = keep_yaw_marginal(logits, speed, vocab).masked_fill(unsafe, float("-inf"))
-    out[left_nothing, stop] = 0.0
-    return out, removed
-
-
-def keep_yaw_marginal(logits: torch.Tensor, unsafe: torch.Tensor, vocab: ActionVocab
-                      ) -> torch.Tensor:
-    """Logits (B, A) with the ``unsafe`` accelerations removed and each yaw rate's
-    probability kept: within every yaw-rate column the remaining accelerations share the
-    column's mass in the model's proportions (a column left empty gets −inf).
-
-    Masking alone renormalises over the joint, so a car made to brake takes its yaw rate
-    from the braking rows the model hardly used — nearly uniform there. Measured on the
-    freeway (2026-12-13, 100 s): where the guard removed ≥ 50 % of the probability the
-    expected |yaw rate| after masking was 0.087 rad/s against 0.013 elsewhere, and 39 % of
-    guarded cars' headings were > 2° off their lane (2 % without the guard): braking
-    made them weave."""
-    b = logits.shape[0]
-    grid = logits.float().reshape(b, vocab.num_accel, vocab.num_yaw_rate)
-    cut = grid.masked_fill(unsafe.reshape(grid.shape), float("-inf"))
-    kept = torch.logsumexp(cut, 1, keepdim=True)  # (B, 1, J) what is left of each column
-    shift = torch.where(torch.isfinite(kept), torch.logsumexp(grid, 1, keepdim=True) - kept,
-                        torch.zeros_like(kept))
-    return (cut + shift).reshape(b, -1).to(logits.dtype)
+    return logits.masked_fill(unsafe, float("-inf")), removed
 
 
 def red_ahead(ts: TokenSet, reach_m: float = 30.0) -> np.ndarray:

@@ -227,10 +227,12 @@ class KigrasModel(nn.Module):
         n = b.prev.numel()
         if torch.is_grad_enabled() or n <= self.INFERENCE_CHUNK or b.prev.shape[1] != 1:
             return self._encode(b)
-        parts = [self._encode(StepBatch(**{k: v[lo:lo + self.INFERENCE_CHUNK]
+        # chunks of similar agent counts: each is trimmed to its own busiest sequence
+        order = b.agent_mask.sum((1, 2)).argsort(stable=True)
+        parts = [self._encode(StepBatch(**{k: v[order[lo:lo + self.INFERENCE_CHUNK]]
                                            for k, v in b.__dict__.items()}))
                  for lo in range(0, n, self.INFERENCE_CHUNK)]
-        return torch.cat(parts)
+        return torch.cat(parts)[order.argsort()]
 
     def _encode(self, b: StepBatch) -> torch.Tensor:
         b = b.trimmed()

@@ -1,14 +1,13 @@
-"""Steering clear (side guard): boxes beside, gap acceptance behind; and the guard's care
-for the yaw-rate marginal and for the route known ahead."""
+"""Steering clear (side guard): boxes beside, gap acceptance behind; and route keeping
+checks only the route known ahead."""
 
 from dataclasses import replace
 
 import numpy as np
-import torch
 
 from kigras_sumo.actions import ActionVocab
 from kigras_sumo.data.carfollowing import LANE_WIDTH, FollowingPair, pair_scene
-from kigras_sumo.guard import GuardConfig, keep_yaw_marginal
+from kigras_sumo.guard import GuardConfig
 from kigras_sumo.route_guard import route_violation
 from kigras_sumo.side_guard import steering_conflicts
 from kigras_sumo.tokens import StaticMap, WorldState, build_tokens
@@ -63,20 +62,6 @@ def test_a_car_angled_into_the_next_lane_in_front_of_a_faster_one_steers_back():
 def test_a_car_straight_behind_masks_nothing_steering_cannot_fix_a_rear_end():
     hit = _conflicts([(0.0, 0.0, 0.0, 5.0), (-8.0, 0.0, 0.0, 20.0)])
     assert not hit.any()
-
-
-def test_masked_accelerations_keep_each_yaw_rates_probability():
-    gen = torch.Generator().manual_seed(0)
-    logits = torch.randn(2, len(VOCAB), generator=gen) * 3.0
-    unsafe = torch.zeros(2, len(VOCAB), dtype=torch.bool)
-    unsafe[0, : len(VOCAB) // 2] = True  # the lower half of the accelerations
-    unsafe[0, :VOCAB.num_yaw_rate] = False  # … except the strongest braking
-    out = keep_yaw_marginal(logits, unsafe, VOCAB)
-    marginal = lambda x: torch.softmax(x, -1).reshape(  # noqa: E731
-        2, VOCAB.num_accel, VOCAB.num_yaw_rate).sum(1)
-    torch.testing.assert_close(marginal(out), marginal(logits))
-    assert torch.isinf(out[unsafe]).all() and torch.isfinite(out[~unsafe]).all()
-    torch.testing.assert_close(out[1], logits[1])  # nothing masked: unchanged
 
 
 def test_route_keeping_leaves_checkpoints_beyond_the_route_known_ahead_unchecked():
