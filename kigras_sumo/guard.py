@@ -40,6 +40,8 @@ from kigras_sumo.side_guard import box_shapes, steering_conflicts
 from kigras_sumo.tokens import TokenSet
 from kigras_sumo.types import SignalState
 
+LEADER_CIRCLES = 5  # circles per box in the leader's corridor test (a truck: 4.8 widths)
+
 
 @dataclass(frozen=True)
 class GuardConfig:
@@ -88,23 +90,32 @@ def leader_ahead(ts: TokenSet, corridor_m: float, cfg: GuardConfig | None = None
     its corridor (inf if none; 0 if one already overlaps it) and that box's speed along
     the target's heading (m/s, ≥ 0). Both (B,) float64.
 
+    Each box is LEADER_CIRCLES circles along its length (radius half its width); a circle
+    reaching into the corridor (the target's half-width + ``corridor_m`` either side of its
+    heading) ahead of the target's centre puts its box in the way. (Boxes' axis-aligned
+    extents overstate an angled box: a 12 m truck at 5° in the next lane reached into the
+    corridor and held the car beside it — measured at the freeway's merge, where cars
+    stood "behind" the ones beside them and the jam began.)
+
     With ``cfg``, a box heading more than ``same_direction_deg`` away from the target
     (crossing, turning, oncoming: at a junction the straight corridor meets them all)
     counts only when it is imminent, within speed · ``imminent_s`` + 5 m."""
     ego = ts.agent_vectors[:, 0, :, :2]  # (B, 4, 2) corners, axis-aligned in its frame
-    half_len = np.abs(ego[..., 0]).max(-1)
-    half_wid = np.abs(ego[..., 1]).max(-1) + corridor_m
-    corners = ts.agent_vectors[:, 1:, :, :2].astype(np.float64)  # (B, K, 4, 2)
-    x_lo, x_hi = corners[..., 0].min(-1), corners[..., 0].max(-1)
-    y_lo, y_hi = corners[..., 1].min(-1), corners[..., 1].max(-1)
-    in_lane = (y_hi > -half_wid[:, None]) & (y_lo < half_wid[:, None])
-    ahead = ts.agent_mask[:, 1:] & in_lane & (x_hi > 0.0)
-    gap = np.maximum(x_lo - half_len[:, None], 0.0)
+    half_len = np.abs(ego[..., 0]).max(-1)[:, None]
+    half_wid = (np.abs(ego[..., 1]).max(-1) + corridor_m)[:, None, None]
+    centre, heading, length, width = (a[:, 1:] for a in box_shapes(ts))  # (B, K)
+    along = np.linspace(-1.0, 1.0, LEADER_CIRCLES) * np.maximum(
+        0.5 * (length - width), 0.0)[..., None]  # (B, K, C) offsets along each box
+    cx = centre[..., 0, None] + along * np.cos(heading)[..., None]
+    cy = centre[..., 1, None] + along * np.sin(heading)[..., None]
+    r = 0.5 * width[..., None]
+    hit = (np.abs(cy) < half_wid + r) & (cx + r > 0.0)  # (B, K, C)
+    gap = np.where(hit, np.maximum(cx - r - half_len[..., None], 0.0), np.inf).min(-1)
+    ahead = ts.agent_mask[:, 1:] & np.isfinite(gap)
     if cfg is not None:
-        cos = np.cos(box_shapes(ts)[1][:, 1:])  # their headings in the target's frame
         v = np.maximum(ts.agent_velocity[:, 0, 0].astype(np.float64), 0.0)
         near = gap <= (v * cfg.imminent_s + 5.0)[:, None]
-        ahead &= (cos >= np.cos(np.radians(cfg.same_direction_deg))) | near
+        ahead &= (np.cos(heading) >= np.cos(np.radians(cfg.same_direction_deg))) | near
     gap = np.where(ahead, gap, np.inf)
     k = gap.argmin(-1)
     rows = np.arange(len(k))

@@ -43,7 +43,16 @@ def test_the_leader_is_the_nearest_box_in_the_corridor_ahead():
     np.testing.assert_allclose(v_lead, [0.0], atol=1e-6)
     moving = _world([[0, 0], [30, 0]], [0, 0.2], [15, 10])
     gap, v_lead = leader_ahead(_tokens(moving), 0.3)
-    assert 25.0 < gap[0] < 25.5 and v_lead[0] == pytest.approx(10 * np.cos(0.2), abs=1e-4)
+    # its rear corner at 27.62 m, 25.37 m from the front; as circles (rounded corners) 25.53
+    assert 25.3 < gap[0] < 25.6 and v_lead[0] == pytest.approx(10 * np.cos(0.2), abs=1e-4)
+    truck = WorldState(xy=np.array([[0.0, 0.0], [5.0, 3.2]]), yaw=np.array([0.0, 0.15]),
+                       speed=np.array([0.0, 5.0]), length=np.array([4.5, 12.0]),
+                       width=np.array([1.8, 2.5]), agent_type=np.full(2, AgentType.VEHICLE,
+                                                                      np.int8),
+                       valid=np.ones(2, bool))  # a truck in the next lane at 8.6°: its
+    assert np.isinf(leader_ahead(_tokens(truck), 0.3)[0][0])  # extent (x, y) would be
+    closer = replace(truck, xy=np.array([[0.0, 0.0], [5.0, 2.2]]))  # ahead; its box is not
+    assert np.isfinite(leader_ahead(_tokens(closer), 0.3)[0][0])
     free = _world([[0, 0], [-30, 0]], [0, 0], [15, 15])
     gap, v_lead = leader_ahead(_tokens(free), 0.3)
     assert np.isinf(gap[0]) and v_lead[0] == 0.0

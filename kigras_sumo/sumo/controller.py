@@ -60,7 +60,7 @@ class TakeoverConfig:
     capacity: int = 2048
     speed_factor: float = 10.0
     offroad_m: float = 2.0  # release once the box is this far outside its lane
-    stuck_s: float = 60.0  # … or once it has stood this long not at a red light (0: never)
+    stuck_s: float = 120.0  # … or once it has stood this long not at a red light (0: never)
     lane_end_s: float = 10.0  # … or this long at the end of a lane off its route (0: no stop)
 
     def __post_init__(self) -> None:
