@@ -115,6 +115,11 @@ def test_run_command_writes_outputs_and_summary(tmp_path):
     assert s["simulated_s"] == pytest.approx(30.0) and s["vehicles_driven"] > 0
     assert s["controller_errors"] == 0 and (out / "fcd.xml").stat().st_size > 0
     assert (out / "tripinfo.xml").exists()
+    assert s["sublane_m"] == 0.8  # SUMO's sublane model by default …
+    whole = tmp_path / "whole"
+    assert main(["run", str(SCENARIO), "--model", str(tmp_path / "m.pt"), "--takeover", "0.5",
+                 "--end", "5", "--sublane", "0", "--no-fcd", "--out", str(whole)]) == 0
+    assert json.loads((whole / "summary.json").read_text())["sublane_m"] is None  # … or not
 
 
 def test_every_registered_scenario_runs_for_a_minute(sim):
