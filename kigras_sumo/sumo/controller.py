@@ -299,9 +299,11 @@ class KigrasController:
         give = learned_give_way(
             self.sim, approaches(self.sim, vids, speed_lookup(world, index), self._links),
             self._links)
-        for v in vids if self.takeover.lane_end_s else ():  # the end of a lane that leaves
-            end = lane_end(self.sim, v, self.driven[v].route_step, self._leads_to)  # the
-            if end < give.get(v, np.inf):  # route: wait there, as SUMO's drivers do
+        # the end of a lane that does not lead on along the route: wait there, as SUMO's
+        # drivers do
+        for v in vids if self.takeover.lane_end_s else ():
+            end = lane_end(self.sim, v, self.driven[v].route_step, self._leads_to)
+            if end < give.get(v, np.inf):
                 give[v] = end
         return lane_leaders(self.sim, vids, world, index, decel=self.guard.decel,
                             give_way=give)
@@ -322,8 +324,8 @@ class KigrasController:
             edge = self.sim.vehicle.getRoadID(vid)
             if edge in car.route[car.route_index:]:
                 car.route_index = car.route.index(edge, car.route_index)
-            cause = release_cause(self.sim, vid, car.width, car.route[-1], car.route_step,
-                                  self.takeover, caches)
+            cause = release_cause(self.sim, vid, edge == car.route[-1], car.width,
+                                  car.route_step, self.takeover, caches)
             if cause is not None:
                 self.release(vid, cause)
 

@@ -10,13 +10,13 @@ from kigras_sumo.sumo.world import lane_end, off_network, outside_lane, stuck
 LANE_END_REACH_M = 5.0  # standing this close to the end of a lane off its route: waiting
 
 
-def release_cause(sim, vid: str, width: float, destination: str,
+def release_cause(sim, vid: str, arrived: bool, width: float,
                   route_step: tuple[str, str] | None, takeover, caches: tuple[dict, dict]
                   ) -> str | None:
-    """Why the driven ``vid`` (box ``width`` m) goes back to SUMO now, or None: it left
-    the road (``lost_lane``: on no lane and off the network; ``offroad``: its box beyond
-    its lane by more than ``takeover.offroad_m``), reached its ``destination`` edge
-    (``route_end``), stood ``stuck_s`` not at a red light (``stuck``: SUMO's junction logic
+    """Why the driven ``vid`` (box ``width`` m) goes back to SUMO now, or None: it left the
+    road (``lost_lane``: on no lane and off the network; ``offroad``: its box beyond its
+    lane by more than ``takeover.offroad_m``), is on its route's last edge (``arrived``:
+    ``route_end``), stood ``stuck_s`` not at a red light (``stuck``: SUMO's junction logic
     takes over), or stood ``lane_end_s`` at the end of a lane that does not lead to the
     route's next edge (``lane_end``: SUMO's lane changing takes over; ``route_step``: the
     route's current and next edge). ``takeover``: the TakeoverConfig; ``caches``: lane
@@ -26,7 +26,7 @@ def release_cause(sim, vid: str, width: float, destination: str,
         return "lost_lane" if off_network(sim, vid, takeover.offroad_m) else None
     if outside_lane(sim, vid, lane, width, caches[0]) > takeover.offroad_m:
         return "offroad"
-    if sim.vehicle.getRoadID(vid) == destination:
+    if arrived:
         return "route_end"
     if takeover.stuck_s and stuck(sim, vid, takeover.stuck_s):
         return "stuck"
