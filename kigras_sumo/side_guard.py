@@ -69,15 +69,14 @@ def _circles(centre: torch.Tensor, heading: torch.Tensor, length: torch.Tensor,
     return centre[..., None, :] + off[..., None] * unit
 
 
-def _rear(ts: TokenSet, centre: torch.Tensor, heading: torch.Tensor, width: torch.Tensor,
-          near: torch.Tensor) -> torch.Tensor:
-    """(B, N) bool: which of the near boxes come from behind beside the target — centre
-    behind its centre, heading within 45° of its heading, not straight behind it (an
-    overlap in width: a rear-end steering cannot fix)."""
-    c = torch.gather(centre[:, 1:], 1, near[..., None].expand(-1, -1, 2))
-    h = torch.gather(heading[:, 1:], 1, near)
-    beside = c[..., 1].abs() > 0.5 * (width[:, :1] + torch.gather(width[:, 1:], 1, near))
-    return (c[..., 0] < 0.0) & (torch.cos(h) > math.cos(math.radians(45.0))) & beside
+def _rear(centre: torch.Tensor, heading: torch.Tensor, ego_width: torch.Tensor,
+          width: torch.Tensor) -> torch.Tensor:
+    """(B, N) bool: which boxes (centres (B, N, 2), headings and widths (B, N), in the
+    target's frame) come from behind beside the target (width ``ego_width`` (B, 1)) —
+    centre behind its centre, heading within 45° of its heading, not straight behind it
+    (an overlap in width: a rear-end steering cannot fix)."""
+    beside = centre[..., 1].abs() > 0.5 * (ego_width + width)
+    return (centre[..., 0] < 0.0) & (torch.cos(heading) > math.cos(math.radians(45.0))) & beside
 
 
 def _cut_in(points: torch.Tensor, heads: torch.Tensor, speed: np.ndarray,
@@ -118,11 +117,11 @@ def steering_conflicts(ts: TokenSet, yaw_rates: np.ndarray, margin_m: float) -> 
                    width[:, :1, None].expand(first.shape))  # (B, J, k, 3, 2)
     t = torch.arange(1, k + 1, dtype=torch.float32) * 0.5  # (k,)
     near = _near_boxes(ts, centre, speed)  # (B, N) indices of the boxes within reach
-    rear = _rear(ts, centre, heading, width, near)  # (B, N)
     pick = lambda x: torch.gather(x[:, 1:], 1, near)  # noqa: E731 - (B, Ka) → (B, N)
     vel = torch.as_tensor(ts.agent_velocity[:, 1:], dtype=torch.float32)
     vel = torch.gather(vel, 1, near[..., None].expand(-1, -1, 2))
     c = torch.gather(centre[:, 1:], 1, near[..., None].expand(-1, -1, 2))
+    rear = _rear(c, pick(heading), width[:, :1], pick(width))  # (B, N)
     moved = c[:, :, None] + vel[:, :, None] * t[None, None, :, None]  # (B, N, k, 2)
     n = moved.shape[1]
     w_o = pick(width)
