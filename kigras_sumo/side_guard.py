@@ -29,6 +29,7 @@ import math
 import numpy as np
 import torch
 
+from kigras_sumo.constants import DT_MODEL
 from kigras_sumo.route_guard import arc_checkpoints
 from kigras_sumo.tokens import TokenSet
 
@@ -88,7 +89,7 @@ def _cut_in(points: torch.Tensor, heads: torch.Tensor, speed: np.ndarray,
     brake harder than B_SAFE, or closer than MIN_GAP_M — MOBIL's safety criterion."""
     centre, vel, length, width = others
     e_len, e_wid = ego_size  # (B,)
-    t = torch.arange(1, points.shape[2] + 1, dtype=torch.float32) * 0.5
+    t = torch.arange(1, points.shape[2] + 1, dtype=torch.float32) * DT_MODEL
     o = centre[:, :, None] + vel[:, :, None] * t[:, None]  # (B, N, K, 2)
     dy = points[:, :, None, :, 1] - o[:, None, :, :, 1]  # (B, J, N, K)
     side = (0.5 * (e_wid[:, None] + width) + margin_m)[:, None, :, None]
@@ -111,11 +112,11 @@ def steering_conflicts(ts: TokenSet, yaw_rates: np.ndarray, margin_m: float) -> 
                                       for a in box_shapes(ts))
     speed = np.maximum(ts.agent_velocity[:, 0, 0].astype(np.float64), 0.0)
     points, heads = arc_checkpoints(speed, np.zeros(len(speed)), yaw_rates, FOLLOWER_S)
-    k = round(CHECK_S / 0.5)
+    k = round(CHECK_S / DT_MODEL)
     first = heads[:, :, :k]  # the CHECK_S part of the arc
     ego = _circles(points[:, :, :k], first, length[:, :1, None].expand(first.shape),
                    width[:, :1, None].expand(first.shape))  # (B, J, k, 3, 2)
-    t = torch.arange(1, k + 1, dtype=torch.float32) * 0.5  # (k,)
+    t = torch.arange(1, k + 1, dtype=torch.float32) * DT_MODEL  # (k,)
     near = _near_boxes(ts, centre, speed)  # (B, N) indices of the boxes within reach
     pick = lambda x: torch.gather(x[:, 1:], 1, near)  # noqa: E731 - (B, Ka) → (B, N)
     vel = torch.as_tensor(ts.agent_velocity[:, 1:], dtype=torch.float32)

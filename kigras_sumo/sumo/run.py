@@ -31,7 +31,8 @@ SUBLANE_M = 0.8  # SUMO's sublane resolution (m) by default: its drivers see lea
 # where they are — with whole lanes a learned car across a lane line is seen in one lane
 # only, and SUMO's drivers in the other rear-end it or change lanes into it (measured on
 # the freeway, 5 min, guard on: 85 collisions with learned cars with whole lanes, 41 at
-# 0.8 m; docs/benchmarks.md, "Lanes and sublanes")
+# 0.8 m; docs/benchmarks.md, "Merges, lane ends,
+# sublanes, pedestrians")
 
 
 def sublane_args(resolution: float | None) -> list[str]:
