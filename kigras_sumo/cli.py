@@ -241,6 +241,10 @@ def _add_run(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--sublane", type=float, default=None, metavar="M",
                    help="SUMO's lateral resolution in m, so that its drivers see learned "
                         "ones across lane lines (default 0.8; 0: whole lanes)")
+    p.add_argument("--junctions", choices=("sumo", "kigras"), default="sumo",
+                   help="who drives junction crossings with foes: SUMO (default; learned "
+                        "cars are handed over before and taken over again behind) or the "
+                        "learned model")
     p.add_argument("--out", type=Path, default=Path("out/run_sumo"))
     p.set_defaults(run=_run_run)
 
@@ -258,7 +262,7 @@ def _run_run(args: argparse.Namespace) -> int:
         takeover = TakeoverConfig(
             fraction=args.takeover if args.takeover is not None else 0.0,
             vtypes=tuple(v for v in (args.vtypes or "").split(",") if v), ids=args.ids,
-            seed=args.seed)
+            seed=args.seed, junctions=getattr(args, "junctions", "sumo"))
     except ValueError as e:
         raise DataError("--takeover", str(e)) from None
     from kigras_sumo.guard import GuardConfig
@@ -277,6 +281,11 @@ def _run_run(args: argparse.Namespace) -> int:
     print(f"\n{s['simulated_s']:.0f} s simulated in {s['wall_s']:.0f} s "
           f"({s['real_time_factor']:.1f}× real time); {s['vehicles_driven']} vehicles driven, "
           f"{s['decisions']} decisions ({s['decisions_per_s']:.0f}/s)")
+    if s["junction_handoffs"]:
+        share = s["model_distance_share"]
+        print(f"junction crossings handed to SUMO: {s['junction_handoffs']}; the model drove "
+              f"{'n/a' if share is None else f'{100 * share:.0f} %'} of the selected "
+              f"vehicles' distance")
     per_km = s["collisions_driven_per_1000_km"]
     print(f"collisions involving driven vehicles: {s['collisions_driven']} (SUMO's check; "
           f"{per_km if per_km is None else round(per_km, 1)} per 1,000 driven km), box "
@@ -312,7 +321,7 @@ def _run_demo(args: argparse.Namespace) -> int:
     t = TakeoverConfig(**sc.takeover)
     ns = argparse.Namespace(config=sc.config, model=None, takeover=t.fraction, vtypes=None,
                             ids=None, gui=False, end=args.end, seed=t.seed, out=args.out,
-                            top_p=None, guard=not args.no_guard)
+                            top_p=None, guard=not args.no_guard, junctions=t.junctions)
     return _run_run(ns)
 
 

@@ -9,7 +9,9 @@ U-embedding; the KV cache starts empty, like a training window), decides for all
 vehicles in one batched forward at every decision instant inside the step, integrates
 CTRA over the step and moves each vehicle with ``moveToXY`` (front bumper, SUMO angle,
 keepRoute=2). While driven: speed mode 0, lane-change mode 0, the speed-factor cap lifted;
-all restored on release. Release checks run every step. The listener never raises into
+all restored on release. Release checks run every step. With ``junctions="sumo"`` (the
+default) a driven car is handed to SUMO shortly before each junction link with foes and
+taken over again behind it (:mod:`kigras_sumo.sumo.handoff`). The listener never raises into
 SUMO; it returns True, or False to be dropped once its simulation is gone.
 """
 
@@ -17,8 +19,6 @@ from __future__ import annotations
 
 import math
 import re
-from collections import Counter
-from dataclasses import dataclass, field
 
 import numpy as np
 import torch
@@ -33,7 +33,13 @@ from kigras_sumo.kvcache import TemporalCache
 from kigras_sumo.rollout import token_batch
 from kigras_sumo.sampling import SamplingConfig, sample
 from kigras_sumo.sumo.handback import put_back, release_cause, restore_route
+from kigras_sumo.sumo.handoff import (
+    conflict_ahead,
+    handoff_distance,
+    may_take_over,
+)
 from kigras_sumo.sumo.right_of_way import approaches, learned_give_way
+from kigras_sumo.sumo.takeover import Counters, Driven, TakeoverConfig
 from kigras_sumo.sumo.world import (
     lane_end,
     lane_leaders,
@@ -43,67 +49,6 @@ from kigras_sumo.sumo.world import (
     speed_lookup,
 )
 from kigras_sumo.tokens import StaticMap, build_tokens
-
-
-@dataclass(frozen=True)
-class TakeoverConfig:
-    """Who is driven: a seeded ``fraction`` of vehicles, vehicles of ``vtypes``, ids matching
-    ``ids`` (a regex), or vehicles whose vType or own parameter ``kigras.driver`` is set.
-    ``history_s`` of SUMO-driven history comes first; ``capacity`` bounds driven vehicles."""
-
-    fraction: float = 0.0
-    vtypes: tuple[str, ...] = ()
-    ids: str | None = None
-    param: str = "kigras.driver"
-    history_s: float = 1.0
-    seed: int = 0
-    capacity: int = 2048
-    speed_factor: float = 10.0
-    offroad_m: float = 2.0  # release once the box is this far outside its lane
-    stuck_s: float = 120.0  # … or once it has stood this long not at a red light (0: never)
-    lane_end_s: float = 10.0  # … or this long at the end of a lane off its route (0: no stop)
-
-    def __post_init__(self) -> None:
-        if not 0.0 <= self.fraction <= 1.0 or self.history_s < DT_MODEL or self.capacity < 1:
-            raise ValueError("TakeoverConfig: 0 ≤ fraction ≤ 1, history ≥ 0.5 s, capacity ≥ 1")
-        if self.offroad_m <= 0 or self.stuck_s < 0 or self.lane_end_s < 0:
-            raise ValueError("TakeoverConfig: offroad_m must be positive, stuck_s and "
-                             "lane_end_s ≥ 0")
-
-
-@dataclass
-class _Driven:
-    """A driven vehicle: its cache slot, CTRA state, pending action, what to restore."""
-
-    slot: int
-    state: np.ndarray
-    action: np.ndarray
-    route: tuple[str, ...]  # the demand's route: moveToXY may replace SUMO's copy
-    route_index: int
-    length: float
-    width: float
-    speed_mode: int
-    lane_change_mode: int
-    speed_factor: float
-    lanes: tuple | None = None  # (route index, lane rows of the rest of the route)
-
-    @property
-    def route_step(self) -> tuple[str, str] | None:
-        """The current edge of its route and the next (None on the last)."""
-        i = self.route_index
-        return (self.route[i], self.route[i + 1]) if i + 1 < len(self.route) else None
-
-
-@dataclass
-class Counters:
-    """Running totals, readable at any time; ``ids``: every vehicle ever driven."""
-
-    driven: int = 0
-    decisions: int = 0
-    releases: Counter = field(default_factory=Counter)
-    errors: int = 0
-    guarded: int = 0  # decisions where the guard removed ≥ 1 % of the model's probability
-    ids: set = field(default_factory=set)
 
 
 class KigrasController:
@@ -122,8 +67,10 @@ class KigrasController:
         self.cache = TemporalCache(model, takeover.capacity)
         self.prev = torch.full((takeover.capacity,), model.cfg.start_token, dtype=torch.long)
         self.free = list(range(takeover.capacity))[::-1]
-        self.driven: dict[str, _Driven] = {}
+        self.driven: dict[str, Driven] = {}
         self.history: dict[str, list[np.ndarray]] = {}
+        self.paused: dict[str, str] = {}  # handed to SUMO at a junction → route's last edge
+        self._need = round(takeover.history_s / DT_MODEL) + 1  # history samples to take over
         self.selected: dict[str, bool] = {}
         self.counters = Counters()
         self.vocab = ActionVocab()
@@ -141,6 +88,7 @@ class KigrasController:
         self._lane_width: dict[str, float] = {}
         self._links: dict = {}  # junction connections and their foes, read once
         self._leads_to: dict = {}  # lane → the edges it leads to, read once
+        self._handoff: dict = {"leads_to": self._leads_to}  # links with foes, read once
 
     # -- the step listener ------------------------------------------------------------
     def step(self, t: float = 0.0) -> bool:
@@ -171,6 +119,7 @@ class KigrasController:
             self._forget(vid, "vanished")
         for vid in [v for v in self.history if v not in present]:
             del self.history[vid]
+        self._paused_checks(present)
         self._release_checks()
         live, index = None, {}
         decides = math.ceil(now / DT_MODEL - 1e-6) * DT_MODEL < now + dt - 1e-9
@@ -215,6 +164,7 @@ class KigrasController:
             i = index.get(vid)
             if i is not None:
                 hist.append(np.array([w.xy[i, 0], w.xy[i, 1], w.yaw[i], w.speed[i]]))
+                del hist[:-self._need]
 
     def _take_over(self, vid: str, state: np.ndarray, live, index: dict[str, int]) -> None:
         sim = self.sim
@@ -225,7 +175,7 @@ class KigrasController:
         guess = np.array([(b[3] - a[3]) / DT_MODEL,
                           math.remainder(b[2] - a[2], 2 * math.pi) / DT_MODEL])
         self.prev[slot] = int(self.vocab.encode(guess))
-        self.driven[vid] = _Driven(slot, state, np.zeros(2), tuple(sim.vehicle.getRoute(vid)),
+        self.driven[vid] = Driven(slot, state, np.zeros(2), tuple(sim.vehicle.getRoute(vid)),
                                    max(sim.vehicle.getRouteIndex(vid), 0),
                                    float(live.world.length[index[vid]]),
                                    float(live.world.width[index[vid]]),
@@ -235,22 +185,30 @@ class KigrasController:
         sim.vehicle.setSpeedMode(vid, 0)
         sim.vehicle.setLaneChangeMode(vid, 0)
         sim.vehicle.setSpeedFactor(vid, self.takeover.speed_factor)
-        self.counters.driven += 1
+        self.paused.pop(vid, None)
+        self.counters.takeovers += 1
+        self.counters.driven += vid not in self.counters.ids
         self.counters.ids.add(vid)
+
+    def _may_take(self, vid: str, speed: float) -> bool:
+        """Whether a candidate with enough history may be taken over now: always, or with
+        SUMO driving the junctions, far enough from the next conflict."""
+        return (self.takeover.junctions != "sumo"
+                or may_take_over(self.sim, vid, speed, self._handoff))
 
     # -- deciding and moving -----------------------------------------------------------
     def _advance(self, live, index: dict[str, int], now: float, dt: float) -> None:
         """Integrate the driven vehicles from now to now + dt, deciding at every decision
         instant inside, then move them in SUMO."""
         t, end = now, now + dt
-        need = round(self.takeover.history_s / DT_MODEL) + 1
         tau = math.ceil(now / DT_MODEL - 1e-6) * DT_MODEL
         while tau < end - 1e-9:
             self._integrate(tau - t)
             t = tau
             if abs(tau - now) < 1e-6:
                 for vid, hist in list(self.history.items()):
-                    if len(hist) >= need and self.free and vid in index:
+                    if (len(hist) >= self._need and self.free and vid in index
+                            and self._may_take(vid, float(hist[-1][3]))):
                         self._take_over(vid, hist[-1].copy(), live, index)
             if self.driven and live is not None:
                 self._decide(live, index)
@@ -328,12 +286,43 @@ class KigrasController:
                                   car.route_step, self.takeover, caches)
             if cause is not None:
                 self.release(vid, cause)
+            elif self.takeover.junctions == "sumo" and conflict_ahead(
+                    self.sim, vid, car.route_step, self._handoff) < handoff_distance(
+                    float(car.state[3])):
+                self.hand_off(vid)
+
+    def _paused_checks(self, present: set[str]) -> None:
+        """Vehicles SUMO drives through a junction: gone (arrived or removed), or on their
+        route's last edge — a finished trip, as a driven one's release there."""
+        for vid, last in list(self.paused.items()):
+            if vid not in present or self.sim.vehicle.getRoadID(vid) == last:
+                del self.paused[vid]
+                self.history.pop(vid, None)
+                self.selected[vid] = False
+                self.counters.releases["route_end" if vid in present else "vanished"] += 1
+
+    def hand_off(self, vid: str) -> None:
+        """Hand ``vid`` to SUMO for a junction crossing, to be taken over behind it."""
+        car = self.driven[vid]
+        self._restore(vid, car, "junction")
+        try:
+            self.sim.vehicle.setPreviousSpeed(vid, float(max(car.state[3], 0.0)))
+        except Exception:  # noqa: BLE001 - the vehicle may be gone already
+            pass
+        self.free.append(self.driven.pop(vid).slot)
+        self.paused[vid] = car.route[-1]
+        self.history[vid] = []
+        self.counters.handoffs += 1
 
     def release(self, vid: str, cause: str) -> None:
         """Hand ``vid`` back to SUMO (its route, speed and lane-change modes restored)."""
         car = self.driven.get(vid)
         if car is None:
             return
+        self._restore(vid, car, cause)
+        self._forget(vid, cause)
+
+    def _restore(self, vid: str, car: Driven, cause: str) -> None:
         try:
             if cause in ("offroad", "lost_lane"):
                 put_back(self.sim, vid, car.state, car.route)
@@ -347,7 +336,6 @@ class KigrasController:
             self.sim.vehicle.setSpeedFactor(vid, car.speed_factor)
         except Exception:  # noqa: BLE001 - the vehicle may be gone already
             pass
-        self._forget(vid, cause)
 
     def _forget(self, vid: str, cause: str) -> None:
         car = self.driven.pop(vid)
@@ -359,6 +347,9 @@ class KigrasController:
         """Release every driven vehicle and stop listening."""
         for vid in list(self.driven):
             self.release(vid, "detach")
+        self.counters.releases["detach"] += len(self.paused)  # SUMO drives them already
+        self.paused.clear()
+        self.history.clear()
         # the listener answers False from now on and SUMO drops it at the next step:
         # removeStepListener followed by close() and a new start() crashes libsumo 1.28
         self._detached = True

@@ -83,7 +83,8 @@ def run(cfg: Path, out: Path, model, takeover: TakeoverConfig, end: float | None
     wall = time.perf_counter() - start
     summary = {"scenario": str(cfg), "simulated_s": simulated, "wall_s": wall,
                "real_time_factor": simulated / wall if wall > 0 else None,
-               "vehicles_driven": ctl.counters.driven, "decisions": ctl.counters.decisions,
+               "vehicles_driven": ctl.counters.driven, "takeovers": ctl.counters.takeovers,
+               "junction_handoffs": ctl.counters.handoffs, "decisions": ctl.counters.decisions,
                "decisions_per_s": ctl.counters.decisions / wall if wall > 0 else None,
                "releases": dict(ctl.counters.releases), "controller_errors": ctl.counters.errors,
                **stats.summary(ctl.counters.releases),

@@ -55,6 +55,7 @@ class RunStats:
     teleports: int = 0
     driven_distance_m: float = 0.0
     driven_time_s: float = 0.0
+    handed_distance_m: float = 0.0  # selected vehicles SUMO drove through junctions
     _sumo_pairs: set = field(default_factory=set, repr=False)
     _own_pairs: set = field(default_factory=set, repr=False)
 
@@ -75,6 +76,7 @@ class RunStats:
         dt = sim.simulation.getDeltaT()
         self.driven_distance_m += sum(car.state[3] for car in ctl.driven.values()) * dt
         self.driven_time_s += len(ctl.driven) * dt
+        self.handed_distance_m += sum(sim.vehicle.getSpeed(v) for v in ctl.paused) * dt
 
     def summary(self, releases: dict[str, int]) -> dict:
         """The totals, per 1,000 driven vehicle-km, and the route completion of releases."""
@@ -89,6 +91,10 @@ class RunStats:
                 "overlaps_driven_per_1000_km": per_km(self.overlaps_driven),
                 "teleports": self.teleports,
                 "driven_distance_km": km, "driven_time_s": self.driven_time_s,
+                "handed_distance_km": self.handed_distance_m / 1000.0,
+                "model_distance_share": (self.driven_distance_m / total
+                                         if (total := self.driven_distance_m
+                                             + self.handed_distance_m) > 0 else None),
                 "driven_mean_speed_mps": (self.driven_distance_m / self.driven_time_s
                                           if self.driven_time_s > 0 else None),
                 "releases_finished": finished,

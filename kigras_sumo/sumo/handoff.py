@@ -1,0 +1,72 @@
+"""Junction crossings by SUMO: where a learned car hands over before a conflict, and back.
+
+A vehicle moved by ``moveToXY`` registers no approach at a junction, so SUMO's drivers do
+not yield to it and its own right of way must be guessed (:mod:`right_of_way`); measured
+(2026-12-13, ``docs/benchmarks.md``): learned left-turners on permissive links stood at
+give-way lines, boxes locked inside junctions, pedestrians walked into learned cars
+standing on crosswalks, 10–79 % of learned trips completed. With ``junctions="sumo"``
+(``TakeoverConfig``) a learned car is handed to SUMO's junction model shortly before
+every junction link that has foes (and before the end of a lane that does not lead on
+along its route: SUMO changes lanes), and taken over again behind it once it has
+``history_s`` of SUMO-driven history and the next conflict is far enough ahead.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from kigras_sumo.sumo.right_of_way import internal_chain
+from kigras_sumo.sumo.world import lane_end
+
+HANDOFF_M = 15.0  # hand over this far before a conflict …
+HANDOFF_S = 3.0  # … plus this many seconds of driving at the current speed
+RETAKE_MARGIN_M = 10.0  # take over again only this much farther from the next conflict
+JUNCTION_MODES = ("sumo", "kigras")
+
+
+def handoff_distance(speed: float) -> float:
+    """How far (m) before a conflict a car at ``speed`` (m/s) is handed to SUMO."""
+    return HANDOFF_M + HANDOFF_S * max(speed, 0.0)
+
+
+def conflict_ahead(sim, vid: str, route_step: tuple[str, str] | None, caches: dict) -> float:
+    """Distance (m) from ``vid``'s front bumper to the next place SUMO's rules should
+    handle: the end of its lane before a junction link whose internal lanes have foes, or
+    the end of a lane that does not lead to the route's next edge (``route_step``: the
+    route's current and next edge; :func:`world.lane_end`). 0 on a junction's internal
+    lane, inf where neither lies ahead on this lane. ``caches``: a dict kept by the
+    caller (links and their foes, lane → next edges)."""
+    lane = sim.vehicle.getLaneID(vid)
+    if not lane:
+        return np.inf
+    if lane.startswith(":"):
+        return 0.0
+    dist = max(sim.lane.getLength(lane) - sim.vehicle.getLanePosition(vid), 0.0)
+    links = sim.vehicle.getNextLinks(vid)
+    if links and links[0][4] and _has_foes(sim, links[0][4], caches):
+        return dist
+    return min(lane_end(sim, vid, route_step, caches.setdefault("leads_to", {})), np.inf)
+
+
+def route_step_of(sim, vid: str) -> tuple[str, str] | None:
+    """A SUMO-driven vehicle's current route edge and the next (None on the last)."""
+    route, i = sim.vehicle.getRoute(vid), max(sim.vehicle.getRouteIndex(vid), 0)
+    return (route[i], route[i + 1]) if i + 1 < len(route) else None
+
+
+def may_take_over(sim, vid: str, speed: float, caches: dict) -> bool:
+    """Whether a SUMO-driven ``vid`` at ``speed`` (m/s) is far enough from the next
+    conflict to be taken over (not inside a junction, RETAKE_MARGIN_M beyond the handoff
+    distance)."""
+    dist = conflict_ahead(sim, vid, route_step_of(sim, vid), caches)
+    return dist > handoff_distance(speed) + RETAKE_MARGIN_M
+
+
+def _has_foes(sim, via: str, caches: dict) -> bool:
+    """Whether the junction connection entered by internal lane ``via`` crosses or merges
+    with any other (``lane.getInternalFoes`` of its internal lanes; read once)."""
+    foes = caches.setdefault("has_foes", {})
+    if via not in foes:
+        chain, _ = internal_chain(sim, via, caches.setdefault("chains", {}))
+        foes[via] = any(len(sim.lane.getInternalFoes(x)) for x in chain)
+    return foes[via]

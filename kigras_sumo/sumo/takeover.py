@@ -1,0 +1,78 @@
+"""Who is driven and what a driven vehicle carries: the takeover options, the per-vehicle
+state, the controller's counters."""
+
+from __future__ import annotations
+
+from collections import Counter
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from kigras_sumo.constants import DT_MODEL
+from kigras_sumo.sumo.handoff import JUNCTION_MODES
+
+
+@dataclass(frozen=True)
+class TakeoverConfig:
+    """Who is driven: a seeded ``fraction`` of vehicles, vehicles of ``vtypes``, ids matching
+    ``ids`` (a regex), or vehicles whose vType or own parameter ``kigras.driver`` is set.
+    ``history_s`` of SUMO-driven history comes first; ``capacity`` bounds driven vehicles."""
+
+    fraction: float = 0.0
+    vtypes: tuple[str, ...] = ()
+    ids: str | None = None
+    param: str = "kigras.driver"
+    history_s: float = 1.0
+    seed: int = 0
+    capacity: int = 2048
+    speed_factor: float = 10.0
+    offroad_m: float = 2.0  # release once the box is this far outside its lane
+    stuck_s: float = 120.0  # … or once it has stood this long not at a red light (0: never)
+    lane_end_s: float = 10.0  # … or this long at the end of a lane off its route (0: no stop)
+    junctions: str = "sumo"  # "sumo": SUMO drives each junction crossing with foes (handoff)
+
+    def __post_init__(self) -> None:
+        if not 0.0 <= self.fraction <= 1.0 or self.history_s < DT_MODEL or self.capacity < 1:
+            raise ValueError("TakeoverConfig: 0 ≤ fraction ≤ 1, history ≥ 0.5 s, capacity ≥ 1")
+        if self.offroad_m <= 0 or self.stuck_s < 0 or self.lane_end_s < 0:
+            raise ValueError("TakeoverConfig: offroad_m must be positive, stuck_s and "
+                             "lane_end_s ≥ 0")
+        if self.junctions not in JUNCTION_MODES:
+            raise ValueError(f"TakeoverConfig: junctions must be one of {JUNCTION_MODES}")
+
+
+@dataclass
+class Driven:
+    """A driven vehicle: its cache slot, CTRA state, pending action, what to restore."""
+
+    slot: int
+    state: np.ndarray
+    action: np.ndarray
+    route: tuple[str, ...]  # the demand's route: moveToXY may replace SUMO's copy
+    route_index: int
+    length: float
+    width: float
+    speed_mode: int
+    lane_change_mode: int
+    speed_factor: float
+    lanes: tuple | None = None  # (route index, lane rows of the rest of the route)
+
+    @property
+    def route_step(self) -> tuple[str, str] | None:
+        """The current edge of its route and the next (None on the last)."""
+        i = self.route_index
+        return (self.route[i], self.route[i + 1]) if i + 1 < len(self.route) else None
+
+
+@dataclass
+class Counters:
+    """Running totals, readable at any time; ``ids``: every vehicle ever driven."""
+
+    driven: int = 0  # vehicles (each counted once, however often taken over)
+    takeovers: int = 0
+    handoffs: int = 0  # junction crossings handed to SUMO (junctions="sumo")
+    decisions: int = 0
+    releases: Counter = field(default_factory=Counter)
+    errors: int = 0
+    guarded: int = 0  # decisions where the guard removed ≥ 1 % of the model's probability
+    ids: set = field(default_factory=set)
