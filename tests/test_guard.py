@@ -189,7 +189,7 @@ def test_the_guard_in_sumo_waits_at_a_red_light():
         sim.route.add("r", ["EC", "CW"])
         sim.vehicle.add("car", "r", departPos="60", departSpeed="10", departLane="1")
         ctl = attach(sim, _full_throttle_model(), ids="car", guard=GuardConfig(),
-                     sampling=GREEDY)
+                     sampling=GREEDY, junctions="kigras")
         for _ in range(300):
             sim.simulationStep()
         assert "car" in ctl.driven and sim.vehicle.getRoadID("car") == "EC"

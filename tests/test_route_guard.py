@@ -105,7 +105,8 @@ def _turn(guard):
         sim.trafficlight.setProgram("C", "off")  # no red light to wait at
         sim.route.add("r", ["EC", "CS"])
         sim.vehicle.add("car", "r", departPos="120", departSpeed="8", departLane="1")
-        ctl = attach(sim, _steering_model(0.0), ids="car", guard=guard, sampling=GREEDY)
+        ctl = attach(sim, _steering_model(0.0), ids="car", guard=guard, sampling=GREEDY,
+                     junctions="kigras")
         controllers.append(ctl)
         for _ in range(300):
             sim.simulationStep()
@@ -188,7 +189,8 @@ def test_a_learned_left_turner_gives_way_to_an_oncoming_learned_car():
         sim.route.add("straight", ["WC", "CE"])
         sim.vehicle.add("L", "left", departPos="160", departSpeed="10", departLane="1")
         sim.vehicle.add("S", "straight", departPos="140", departSpeed="10", departLane="1")
-        ctl = attach(sim, _steering_model(0.0), ids="L|S", guard=CFG, sampling=GREEDY)
+        ctl = attach(sim, _steering_model(0.0), ids="L|S", guard=CFG, sampling=GREEDY,
+                     junctions="kigras")
         controllers.append(ctl)
         collisions = 0  # without the learned give-way line: 347 collision reports, both stuck
         for _ in range(400):
@@ -238,7 +240,7 @@ def test_a_lane_that_leaves_the_route_ends_in_a_stop_and_the_car_goes_back_to_su
         sim.vehicle.setLaneChangeMode("car", 0)  # SUMO would leave BC_0 before the takeover
         speed_only = replace(CFG, keep_route=False, steer_clear=False)
         ctl = attach(sim, _steering_model(0.0, accel=1.0), ids="car", guard=speed_only,
-                     sampling=GREEDY, lane_end_s=3.0)
+                     sampling=GREEDY, lane_end_s=3.0, junctions="kigras")
         controllers.append(ctl)
         ends = []
         for _ in range(400):

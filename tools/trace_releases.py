@@ -1,11 +1,12 @@
 """Where and why learned cars are released, and which stand at the end; JSON out.
 
     python tools/trace_releases.py intersection [--end 600] [--no-guard] [--seed 0]
-        [--takeover 0.5] [--out F]
+        [--takeover 0.5] [--sublane 0.8] [--set FIELD=VALUE …] [--out F]
 
 Runs the scenario like ``kigras-sumo run`` (libsumo, collision checks, no outputs) and
-records every SUMO collision with a driven car (type, collider and victim, L = learned,
-S = SUMO-driven, speeds, the learned car's state) and every release that is not
+records every SUMO collision with a selected car (type, collider and victim, L = driven by
+the model, H = handed to SUMO for a junction, S = SUMO's own, speeds, the learned car's
+state) and every release that is not
 ``route_end`` — time, cause, the car's CTRA state and
 last action, the lane and edge SUMO put it on, its route — and, at the end, every driven
 car still standing: its lane, next signal, SUMO leader and waiting time. This is how the
@@ -40,23 +41,30 @@ def _collision(sim, ctl, c) -> dict:
     """One SUMO collision involving a driven car: who hit whom, where, how fast."""
     return {"t": sim.simulation.getTime(), "type": c.type, "lane": c.lane,
             "pos": round(c.pos, 1), "collider": c.collider, "victim": c.victim,
-            "collider_driven": c.collider in ctl.driven, "victim_driven": c.victim in ctl.driven,
+            "collider_is": _who(ctl, c.collider), "victim_is": _who(ctl, c.victim),
             "collider_speed": round(c.colliderSpeed, 2), "victim_speed": round(c.victimSpeed, 2),
             "driven": [_state(sim, ctl, v) for v in (c.collider, c.victim) if v in ctl.driven]}
 
 
+def _who(ctl, vid: str) -> str:
+    """L: driven by the model; H: a selected car SUMO drives through a junction; S: SUMO's."""
+    return "L" if vid in ctl.driven else "H" if vid in ctl.paused else "S"
+
+
 def trace(scenario: str, end: float, guard: bool, seed: int, takeover: float,
-          extra: tuple[str, ...] = (), options: dict | None = None) -> dict:
-    """``extra``: more SUMO options; ``options``: GuardConfig and TakeoverConfig fields."""
+          extra: tuple[str, ...] = (), options: dict | None = None,
+          sublane: float | None = None) -> dict:
+    """``extra``: more SUMO options; ``options``: GuardConfig and TakeoverConfig fields;
+    ``sublane``: SUMO's lateral resolution (m; None: whole lanes)."""
     import libsumo as sim
 
     from kigras_sumo.guard import GuardConfig
     from kigras_sumo.sumo.controller import attach
-    from kigras_sumo.sumo.run import COLLISIONS
+    from kigras_sumo.sumo.run import COLLISIONS, sublane_args
 
     cfg = ROOT / "scenarios" / scenario / f"{scenario}.sumocfg"
     sim.start(["sumo", "-c", str(cfg), "--seed", str(seed), "--no-step-log", "true",
-               "--no-warnings", "true", *COLLISIONS, *extra])
+               "--no-warnings", "true", *COLLISIONS, *sublane_args(sublane), *extra])
     fields = set(GuardConfig.__dataclass_fields__)
     opts = options or {}
     cfg_guard = GuardConfig(**{k: v for k, v in opts.items() if k in fields})
@@ -77,9 +85,9 @@ def trace(scenario: str, end: float, guard: bool, seed: int, takeover: float,
             now = {}
             for c in sim.simulation.getCollisions():
                 now[frozenset((c.collider, c.victim))] = c
+            mine = set(ctl.driven) | set(ctl.paused)  # paused: SUMO drives it for a junction
             collisions += [_collision(sim, ctl, c) for pair, c in now.items()
-                           if pair not in seen and (c.collider in ctl.driven
-                                                    or c.victim in ctl.driven)]
+                           if pair not in seen and (c.collider in mine or c.victim in mine)]
             seen = set(now)
         standing = [{**_state(sim, ctl, v), "waiting_s": sim.vehicle.getWaitingTime(v),
                      "next_signal": [s[3] for s in sim.vehicle.getNextTLS(v)[:1]],
@@ -90,11 +98,20 @@ def trace(scenario: str, end: float, guard: bool, seed: int, takeover: float,
         ctl.detach()
         sim.simulationStep()
         sim.close()
-    kinds = Counter(f"{c['type']}:{'L' if c['collider_driven'] else 'S'}"
-                    f"->{'L' if c['victim_driven'] else 'S'}" for c in collisions)
+    kinds = Counter(f"{c['type']}:{c['collider_is']}->{c['victim_is']}" for c in collisions)
     return {"releases": releases, "by_cause": dict(Counter(r["cause"] for r in released)),
             "collisions_by_kind": dict(kinds), "collisions": collisions, "released": released,
             "standing_at_end": standing}
+
+
+def _value(text: str):
+    """A --set value: a Python literal (3.0, True, (1, 2)), else the string itself."""
+    import ast
+
+    try:
+        return ast.literal_eval(text)
+    except (ValueError, SyntaxError):
+        return text
 
 
 def main() -> int:
@@ -105,18 +122,20 @@ def main() -> int:
     ap.add_argument("--seed", type=int, default=0)
     ap.add_argument("--takeover", type=float, default=0.5)
     ap.add_argument("--out", type=Path)
+    ap.add_argument("--sublane", type=float, default=0.8, metavar="M",
+                    help="SUMO's lateral resolution as in kigras-sumo run (0: whole lanes)")
     ap.add_argument("--sumo-args", default="", help="more SUMO options, e.g. "
                     "'--lateral-resolution 0.8'")
     ap.add_argument("--set", action="append", default=[], metavar="FIELD=VALUE",
                     help="a GuardConfig or TakeoverConfig field, e.g. lane_end_s=0")
     args = ap.parse_args()
-    import ast
-    options = {k: ast.literal_eval(v) for k, v in (kv.split("=", 1) for kv in args.set)}
+    options = {k: _value(v) for k, v in (kv.split("=", 1) for kv in args.set)}
     result = trace(args.scenario, args.end, not args.no_guard, args.seed, args.takeover,
-                   tuple(args.sumo_args.split()), options)
+                   tuple(args.sumo_args.split()), options, args.sublane)
     emit({"tool": "trace_releases", "machine": machine(), "scenario": args.scenario,
           "end_s": args.end, "guard": not args.no_guard, "seed": args.seed,
-          "sumo_args": args.sumo_args, "set": options, **result}, args.out)
+          "sumo_args": args.sumo_args, "sublane_m": args.sublane, "set": options, **result},
+         args.out)
     return 0
 
 

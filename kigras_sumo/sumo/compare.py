@@ -117,6 +117,7 @@ def run_one(run: CompareRun) -> dict:
             "kigras": None if ctl is None else {"driven": ctl.counters.driven,
                                                 "decisions": ctl.counters.decisions,
                                                 "guarded": ctl.counters.guarded,
+                                                "junction_handoffs": ctl.counters.handoffs,
                                                 "releases": dict(ctl.counters.releases)},
             "histograms": {k: v.tolist() for k, v in samples.counts.items()}}
 

@@ -106,7 +106,8 @@ def _run(sim, scene, ids, driven, current, method, seed, model) -> np.ndarray:
         from kigras_sumo.sumo.controller import attach
 
         pattern = "^(" + "|".join(re.escape(ids[i]) for i in driven) + ")$"
-        ctl = attach(sim, model, ids=pattern, seed=seed, history_s=DT_LOG * current)
+        ctl = attach(sim, model, ids=pattern, seed=seed, history_s=DT_LOG * current,
+                     junctions="kigras")  # the model's own rollout, junctions included
     out = np.full((len(driven), tr.num_steps - current, 4), np.nan)
     for t in range(tr.num_steps):  # a move takes effect in the next step: command, then step
         _replay(sim, scene, rows if t <= current else replayed, t, routes,

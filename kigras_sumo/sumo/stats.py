@@ -51,6 +51,7 @@ class RunStats:
 
     collisions_all: int = 0
     collisions_driven: int = 0
+    collisions_handed: int = 0  # … of selected vehicles SUMO drove through a junction then
     overlaps_driven: int = 0
     teleports: int = 0
     driven_distance_m: float = 0.0
@@ -63,7 +64,10 @@ class RunStats:
         """Account the step SUMO just made (``ctl`` the KigrasController)."""
         new, self._sumo_pairs = new_collisions(sim, self._sumo_pairs)
         self.collisions_all += len(new)
-        self.collisions_driven += sum(any(v in ctl.driven for v in pair) for pair in new)
+        driven = [any(v in ctl.driven for v in pair) for pair in new]
+        self.collisions_driven += sum(driven)
+        self.collisions_handed += sum(not d and any(v in ctl.paused for v in pair)
+                                      for d, pair in zip(driven, new, strict=True))
         live = ctl.live  # fresh at decision instants (every 0.5 s): overlaps checked then
         if live is not None and ctl.driven and ctl.live_time == sim.simulation.getTime():
             index = {v: i for i, v in enumerate(live.ids)}
@@ -86,6 +90,7 @@ class RunStats:
         per_km = (lambda n: 1000.0 * n / km if km > 0 else None)  # noqa: E731
         return {"collisions_all": self.collisions_all,
                 "collisions_driven": self.collisions_driven,
+                "collisions_handed": self.collisions_handed,
                 "overlaps_driven": self.overlaps_driven,
                 "collisions_driven_per_1000_km": per_km(self.collisions_driven),
                 "overlaps_driven_per_1000_km": per_km(self.overlaps_driven),

@@ -1,0 +1,88 @@
+"""Junction crossings by SUMO: a learned car is handed over before each conflict and taken
+over again behind it (real libsumo on the shipped networks)."""
+
+import numpy as np
+from sumo_helpers import fixed_policy, sumo_on
+
+from kigras_sumo.guard import GuardConfig
+from kigras_sumo.sampling import SamplingConfig
+from kigras_sumo.sumo.handoff import conflict_ahead, handoff_distance, may_take_over
+
+GREEDY = SamplingConfig(mode="greedy")
+
+
+def _cruise(accel: float = 0.5):
+    """A tiny model whose greedy action is (accel, 0) and which prefers straight on."""
+    return fixed_policy(lambda u: -20.0 * np.abs(u[:, 0] - accel) - 50.0 * np.abs(u[:, 1]))
+
+
+def test_conflict_ahead_is_the_junction_with_foes_zero_inside_and_inf_without():
+    with sumo_on("grid3x3") as (sim, _):
+        sim.route.add("r", ["A0B0", "B0C0"])
+        sim.vehicle.add("car", "r", departPos="20", departSpeed="0")
+        sim.simulationStep()
+        caches: dict = {}
+        left = sim.lane.getLength(sim.vehicle.getLaneID("car")) - sim.vehicle.getLanePosition(
+            "car")
+        assert abs(conflict_ahead(sim, "car", ("A0B0", "B0C0"), caches) - left) < 1e-6
+        assert left < handoff_distance(50.0) and not may_take_over(sim, "car", 50.0, caches)
+        assert may_take_over(sim, "car", 0.0, caches)
+        for tls in sim.trafficlight.getIDList():
+            sim.trafficlight.setProgram(tls, "off")
+        for _ in range(300):  # SUMO drives it into junction B0
+            sim.simulationStep()
+            if sim.vehicle.getLaneID("car").startswith(":"):
+                break
+        assert conflict_ahead(sim, "car", ("A0B0", "B0C0"), caches) == 0.0
+    with sumo_on("freeway") as (sim, _):  # a lane that only goes on: nothing to hand over
+        sim.route.add("r", ["AB", "BC", "CD"])
+        sim.vehicle.add("car", "r", departPos="100", departSpeed="0", departLane="2")
+        sim.simulationStep()
+        links = sim.vehicle.getNextLinks("car")
+        assert links and np.isinf(conflict_ahead(sim, "car", ("AB", "BC"), {}))
+    assert handoff_distance(0.0) < handoff_distance(10.0)
+
+
+def test_a_learned_car_crosses_junctions_under_sumo_and_is_taken_over_between_them():
+    from kigras_sumo.sumo.controller import attach
+
+    with sumo_on("grid3x3") as (sim, controllers):
+        sim.route.add("r", ["A0B0", "B0C0", "C0C1"])
+        sim.vehicle.add("car", "r", departPos="5", departSpeed="10")
+        ctl = attach(sim, _cruise(), ids="car", guard=GuardConfig(), sampling=GREEDY)
+        controllers.append(ctl)
+        inside_driven, driven_steps, collisions = 0, 0, 0
+        for _ in range(1200):
+            sim.simulationStep()
+            collisions += len(sim.simulation.getCollisions())
+            if "car" in ctl.driven:
+                driven_steps += 1
+                inside_driven += sim.vehicle.getLaneID("car").startswith(":")
+            if ctl.counters.releases:
+                break
+        c = ctl.counters
+        assert c.driven == 1 and c.takeovers == 2 and c.handoffs == 2  # A0B0, B0C0
+        assert dict(c.releases) == {"route_end": 1} and collisions == 0
+        assert inside_driven == 0 and driven_steps > 50
+        assert sim.vehicle.getRoadID("car") == "C0C1" and not ctl.paused
+
+
+def test_with_junctions_kigras_the_model_drives_through():
+    from kigras_sumo.sumo.controller import attach
+
+    with sumo_on("grid3x3") as (sim, controllers):
+        for tls in sim.trafficlight.getIDList():
+            sim.trafficlight.setProgram(tls, "off")
+        sim.route.add("r", ["A0B0", "B0C0"])
+        sim.vehicle.add("car", "r", departPos="5", departSpeed="10")
+        ctl = attach(sim, _cruise(), ids="car", guard=GuardConfig(), sampling=GREEDY,
+                     junctions="kigras")
+        controllers.append(ctl)
+        inside = 0
+        for _ in range(600):
+            sim.simulationStep()
+            inside += "car" in ctl.driven and sim.vehicle.getLaneID("car").startswith(":")
+            if ctl.counters.releases:
+                break
+        assert ctl.counters.handoffs == 0 and ctl.counters.takeovers == 1 and inside > 0
+        assert dict(ctl.counters.releases) == {"route_end": 1}
