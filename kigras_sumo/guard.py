@@ -35,6 +35,7 @@ import torch
 
 from kigras_sumo.actions import ActionVocab
 from kigras_sumo.constants import DT_MODEL
+from kigras_sumo.lane_fence import fence_mask
 from kigras_sumo.route_guard import curve_speed, off_route
 from kigras_sumo.side_guard import box_shapes, steering_conflicts
 from kigras_sumo.tokens import TokenSet
@@ -67,6 +68,7 @@ class GuardConfig:
     min_turn_radius_m: float = 4.5  # no yaw rate above speed / this (no turning on the spot)
     restart_below: float = 0.5  # standing (below this, m/s) where it could go at …
     restart_clear: float = 3.0  # … this safe speed (m/s) or more (≥ 3.5 m to a stopped car)
+    lane_fence: bool = True  # where the carriageway is known (SUMO): stay on it (lane_fence)
 
     def __post_init__(self) -> None:
         if not (self.decel > 0 and self.reaction_s > 0 and self.min_gap >= 0
@@ -134,18 +136,26 @@ def safe_speed(gap: np.ndarray, v_lead: np.ndarray, cfg: GuardConfig) -> np.ndar
 
 def guard_logits(logits: torch.Tensor, ts: TokenSet, cfg: GuardConfig,
                  vocab: ActionVocab = ActionVocab(),
-                 leaders: tuple[np.ndarray, np.ndarray] | None = None
+                 leaders: tuple[np.ndarray, np.ndarray] | None = None,
+                 fence: tuple[np.ndarray, np.ndarray, np.ndarray] | None = None
                  ) -> tuple[torch.Tensor, torch.Tensor]:
     """Logits (B, A) with the unsafe actions set to −inf, and the probability mass (B,)
     the model had put on them (0 where the guard left the choice alone).
 
     ``leaders``: more (gap (B,) m, speed (B,) m/s) leaders known by other means — in SUMO,
     the leader along the vehicle's lanes beyond the tokens' 50 m, red lights, give-way
-    lines; the slower safe speed of the two rules."""
+    lines; the slower safe speed of the two rules. ``fence``: (room left, room right,
+    heading to the lane) (B,) each, m and rad, where the carriageway is known
+    (:mod:`kigras_sumo.lane_fence`; inf room: none) — it wins over the other lateral
+    rules when together they would leave nothing."""
     v = ts.agent_velocity[:, 0, 0].astype(np.float64)
     unsafe = _longitudinal(ts, v, cfg, vocab, leaders).to(logits.device)
     unsafe |= _turning_on_the_spot(v, cfg, vocab, logits.device)
     lateral = _lateral(ts, cfg, vocab)
+    if fence is not None and cfg.lane_fence:
+        fenced = fence_mask(*fence, v, vocab.yaw_rate_values)
+        both = fenced if lateral is None else lateral | fenced
+        lateral = torch.where(both.all(-1, keepdim=True), fenced, both)
     if lateral is not None:
         unsafe |= lateral.to(logits.device).repeat(1, vocab.num_accel)
     # rules that leave nothing (steering back needs a turn the speed does not allow):

@@ -44,6 +44,7 @@ from kigras_sumo.sumo.world import (
     lane_end,
     lane_leaders,
     lanes_of_route,
+    lateral_room,
     read_agents,
     read_signals,
     speed_lookup,
@@ -89,6 +90,7 @@ class KigrasController:
         self._links: dict = {}  # junction connections and their foes, read once
         self._leads_to: dict = {}  # lane → the edges it leads to, read once
         self._handoff: dict = {"leads_to": self._leads_to}  # links with foes, read once
+        self._carriage: dict = {}  # lane, vehicle class → the carriageway around it
 
     # -- the step listener ------------------------------------------------------------
     def step(self, t: float = 0.0) -> bool:
@@ -242,7 +244,8 @@ class KigrasController:
             logits = self.cache.step(self.model, h, slots)
             if self.guard is not None:
                 logits, removed = guard_logits(logits, ts, self.guard, self.vocab,
-                                               self._leaders(vids, world, index))
+                                               self._leaders(vids, world, index),
+                                               self._fence(vids))
                 self.counters.guarded += int((removed >= 0.01).sum())
             act = sample(logits, self.sampling, self._gen)
         self.prev[slots] = act
@@ -265,6 +268,18 @@ class KigrasController:
                 give[v] = end
         return lane_leaders(self.sim, vids, world, index, decel=self.guard.decel,
                             give_way=give)
+
+    def _fence(self, vids: list[str]) -> tuple[np.ndarray, np.ndarray, np.ndarray] | None:
+        """Room to the carriageway's edges (m) and heading to the lane (rad) per vehicle."""
+        if not self.guard.lane_fence:
+            return None
+        rows = []
+        for v in vids:
+            try:
+                rows.append(lateral_room(self.sim, v, self.driven[v].width, self._carriage))
+            except Exception:  # noqa: BLE001 - no fence known for this one
+                rows.append((np.inf, np.inf, 0.0))
+        return tuple(np.array(c, dtype=np.float64) for c in zip(*rows, strict=True))
 
     def _move(self) -> None:
         for vid, car in list(self.driven.items()):

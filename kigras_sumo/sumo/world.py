@@ -189,3 +189,46 @@ def outside_lane(sim, vid: str, lane: str, width: float, lane_widths: dict[str, 
     if lane not in lane_widths:
         lane_widths[lane] = sim.lane.getWidth(lane)
     return lateral + 0.5 * width - 0.5 * lane_widths[lane]
+
+
+def lateral_room(sim, vid: str, width: float, cache: dict) -> tuple[float, float, float]:
+    """Room (m) between the left / right side of ``vid``'s box (``width`` m) and the edges
+    of its carriageway — the lanes of its edge that admit its vehicle class —, and its
+    heading relative to its lane (rad, + left). (inf, inf, 0) inside a junction, on no
+    lane or turned more than 60° from it. ``cache``: a dict the caller keeps (per lane:
+    the carriageway's extent left and right of the lane's centre)."""
+    lane = sim.vehicle.getLaneID(vid)
+    if not lane or lane.startswith(":"):
+        return np.inf, np.inf, 0.0
+    pos = sim.vehicle.getLanePosition(vid)
+    rel = np.radians(sim.lane.getAngle(lane, pos) - sim.vehicle.getAngle(vid))
+    rel = float(np.remainder(rel + np.pi, 2 * np.pi) - np.pi)  # SUMO: clockwise degrees
+    if abs(rel) > np.pi / 3:
+        return np.inf, np.inf, 0.0
+    key = (lane, sim.vehicle.getVehicleClass(vid))
+    if key not in cache:
+        cache[key] = _carriageway(sim, lane, key[1])
+    left, right = cache[key]
+    lat = sim.vehicle.getLateralLanePosition(vid)  # + left of the lane's centre
+    return left - lat - 0.5 * width, right + lat - 0.5 * width, rel
+
+
+def _carriageway(sim, lane: str, vclass: str) -> tuple[float, float]:
+    """How far the lanes of ``lane``'s edge that admit ``vclass`` and adjoin it reach
+    left and right of its centre line (m)."""
+    edge, index = lane.rsplit("_", 1)
+    i = int(index)
+    n = sim.edge.getLaneNumber(edge)
+    widths = [sim.lane.getWidth(f"{edge}_{k}") for k in range(n)]
+
+    def admits(k: int) -> bool:
+        allowed = sim.lane.getAllowed(f"{edge}_{k}")
+        return not allowed or vclass in allowed
+
+    lo, hi = i, i
+    while lo > 0 and admits(lo - 1):
+        lo -= 1
+    while hi < n - 1 and admits(hi + 1):
+        hi += 1
+    half = 0.5 * widths[i]
+    return half + sum(widths[i + 1:hi + 1]), half + sum(widths[lo:i])
