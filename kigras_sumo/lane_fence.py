@@ -8,8 +8,8 @@ line, met head-on with their boxes overlapping and stood so until released ``stu
 (35 releases; each column behind them stood too). Where the carriageway is known — in
 SUMO: its lanes that admit the vehicle's class, and the car's lateral place and heading
 on its lane — the fence removes every yaw rate whose arc, held for ``horizon_s`` at the
-current speed, puts a side of the box more than ``slack_m`` beyond it; a car beyond it
-already keeps only the yaw rates that violate least.
+current speed, puts a side of the box closer than ``margin_m`` to it (or beyond); a car
+there already keeps only the yaw rates that violate least.
 """
 
 from __future__ import annotations
@@ -20,7 +20,8 @@ import torch
 from kigras_sumo.constants import DT_MODEL
 
 FENCE_HORIZON_S = 1.5  # the arc is checked at every 0.5 s for this long …
-FENCE_SLACK_M = 0.3  # … a side of the box may reach this far beyond the edge
+FENCE_MARGIN_M = 0.15  # … each side of the box keeps this far inside the edge (two cars
+# at 0.3 m beyond each side of a centre line met head-on, measured at the arterial)
 FENCE_TOLERANCE_M = 0.1  # beyond it already: the yaw rates within this of the least violation
 
 
@@ -39,15 +40,15 @@ def lateral_drift(rel_heading: np.ndarray, speed: np.ndarray, yaw_rates: np.ndar
 
 
 def fence_mask(room_left: np.ndarray, room_right: np.ndarray, rel_heading: np.ndarray,
-               speed: np.ndarray, yaw_rates: np.ndarray, slack_m: float = FENCE_SLACK_M
+               speed: np.ndarray, yaw_rates: np.ndarray, margin_m: float = FENCE_MARGIN_M
                ) -> torch.Tensor:
     """(B, J) bool, the yaw rates removed (never all): those whose arc takes the box's
     left side beyond ``room_left`` (B,) m or its right side beyond ``room_right`` (B,) m
     (the room left now between each side and the carriageway's edge; inf: no fence)
-    by more than ``slack_m``."""
+    or closer to it than ``margin_m``."""
     drift = lateral_drift(rel_heading, np.maximum(speed, 0.0), yaw_rates)
     over = np.maximum(drift - room_left[:, None, None],
-                      -drift - room_right[:, None, None]).max(-1) - slack_m  # (B, J)
+                      -drift - room_right[:, None, None]).max(-1) + margin_m  # (B, J)
     over = np.where(np.isfinite(over), over, -np.inf)
     least = over.min(-1, keepdims=True)
     return torch.as_tensor(over > np.where(least > 0.0, least + FENCE_TOLERANCE_M, 0.0))

@@ -1,0 +1,47 @@
+"""The lane fence: yaw rates that take the box across its carriageway's edges are removed."""
+
+import numpy as np
+from sumo_helpers import sumo_on
+
+from kigras_sumo.actions import ActionVocab
+from kigras_sumo.lane_fence import fence_mask, lateral_drift
+
+W = ActionVocab().yaw_rate_values
+
+
+def test_drift_is_the_ctra_arc_sideways():
+    d = lateral_drift(np.array([0.0, 0.1]), np.array([10.0, 10.0]), np.array([0.0, 0.2]))
+    assert d.shape == (2, 2, 3)
+    assert np.allclose(d[0, 0], 0.0)  # straight along the lane
+    assert np.allclose(d[1, 0], 10.0 * np.sin(0.1) * np.array([0.5, 1.0, 1.5]))
+    t = 1.5  # turning left at 0.2 rad/s from parallel: v (1 − cos ωt) / ω
+    assert np.isclose(d[0, 1, -1], 10.0 * (1 - np.cos(0.2 * t)) / 0.2)
+
+
+def test_the_fence_removes_the_side_with_no_room_and_never_everything():
+    one = lambda a: np.array([a], dtype=float)  # noqa: E731
+    m = fence_mask(one(0.2), one(3.0), one(0.0), one(12.0), W)[0].numpy()
+    assert m[W > 0.1].all() and not m[(W <= 0.0) & (W > -0.2)].any()  # no room on the left
+    assert m[W < -0.5].all()  # 3 m on the right: a hard right turn leaves it too
+    free = fence_mask(one(np.inf), one(np.inf), one(0.0), one(12.0), W)[0].numpy()
+    assert not free.any()
+    # beyond the left edge already and heading out: only the least-violating remain
+    out = fence_mask(one(-1.0), one(3.0), one(0.2), one(12.0), W)[0].numpy()
+    assert not out.all() and W[~out].max() < 0.0
+
+
+def test_lateral_room_reads_the_carriageway_from_sumo():
+    from kigras_sumo.sumo.world import lateral_room
+
+    with sumo_on("arterial") as (sim, _):
+        # J0J1: a sidewalk (lane 0, 2 m) and two 3.2 m lanes
+        sim.route.add("r", ["J0J1"])
+        sim.vehicle.add("car", "r", departPos="50", departSpeed="0", departLane="2")
+        sim.simulationStep()
+        left, right, rel = lateral_room(sim, "car", 1.8, {})
+        assert np.allclose((left, right, rel), (0.7, 3.2 + 0.7, 0.0))  # no sidewalk
+        x, y = sim.vehicle.getPosition("car")
+        sim.vehicle.moveToXY("car", "", -1, x, y + 1.0, 100.0, keepRoute=2)  # left, turned right
+        sim.simulationStep()
+        left, right, rel = lateral_room(sim, "car", 1.8, {})
+        assert np.allclose((left, right, rel), (-0.3, 4.9, -np.radians(10.0)))
