@@ -32,23 +32,11 @@ from kigras_sumo.kinematics import ctra_step
 from kigras_sumo.kvcache import TemporalCache
 from kigras_sumo.rollout import token_batch
 from kigras_sumo.sampling import SamplingConfig, sample
+from kigras_sumo.sumo.guard_inputs import carriageway_fence, sumo_leaders
 from kigras_sumo.sumo.handback import put_back, release_cause, restore_route
-from kigras_sumo.sumo.handoff import (
-    conflict_ahead,
-    handoff_distance,
-    may_take_over,
-)
-from kigras_sumo.sumo.right_of_way import approaches, learned_give_way
+from kigras_sumo.sumo.handoff import conflict_ahead, handoff_distance, may_take_over
 from kigras_sumo.sumo.takeover import Counters, Driven, TakeoverConfig
-from kigras_sumo.sumo.world import (
-    lane_end,
-    lane_leaders,
-    lanes_of_route,
-    lateral_room,
-    read_agents,
-    read_signals,
-    speed_lookup,
-)
+from kigras_sumo.sumo.world import lanes_of_route, read_agents, read_signals
 from kigras_sumo.tokens import StaticMap, build_tokens
 
 
@@ -255,31 +243,17 @@ class KigrasController:
         self.counters.decisions += len(vids)
 
     def _leaders(self, vids: list[str], world, index: dict[str, int]):
-        """What the guard must stop for beyond the tokens: SUMO lane leaders, red lights,
-        give-way lines (for SUMO's foes and, by the links, for learned ones)."""
-        give = learned_give_way(
-            self.sim, approaches(self.sim, vids, speed_lookup(world, index), self._links),
-            self._links)
-        # the end of a lane that does not lead on along the route: wait there, as SUMO's
-        # drivers do
-        for v in vids if self.takeover.lane_end_s else ():
-            end = lane_end(self.sim, v, self.driven[v].route_step, self._leads_to)
-            if end < give.get(v, np.inf):
-                give[v] = end
-        return lane_leaders(self.sim, vids, world, index, decel=self.guard.decel,
-                            give_way=give)
+        """What the guard must stop for beyond the tokens (:mod:`guard_inputs`)."""
+        steps = [self.driven[v].route_step for v in vids] if self.takeover.lane_end_s else None
+        return sumo_leaders(self.sim, vids, world, index, steps, self.guard.decel,
+                            (self._links, self._leads_to))
 
     def _fence(self, vids: list[str]) -> tuple[np.ndarray, np.ndarray, np.ndarray] | None:
         """Room to the carriageway's edges (m) and heading to the lane (rad) per vehicle."""
         if not self.guard.lane_fence:
             return None
-        rows = []
-        for v in vids:
-            try:
-                rows.append(lateral_room(self.sim, v, self.driven[v].width, self._carriage))
-            except Exception:  # noqa: BLE001 - no fence known for this one
-                rows.append((np.inf, np.inf, 0.0))
-        return tuple(np.array(c, dtype=np.float64) for c in zip(*rows, strict=True))
+        return carriageway_fence(self.sim, vids, [self.driven[v].width for v in vids],
+                                 self._carriage)
 
     def _move(self) -> None:
         for vid, car in list(self.driven.items()):

@@ -1,0 +1,40 @@
+"""What the guard learns from SUMO beyond the tokens: leaders along the lanes, the lines
+to stop at (red lights, give way, lanes that do not lead on), the carriageway's edges."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from kigras_sumo.sumo.right_of_way import approaches, learned_give_way
+from kigras_sumo.sumo.world import lane_end, lane_leaders, lateral_room, speed_lookup
+
+
+def sumo_leaders(sim, vids: list[str], world, index: dict[str, int], route_steps: list | None,
+                 decel: float, caches: tuple[dict, dict]) -> tuple[np.ndarray, np.ndarray]:
+    """Gap (m) and speed (m/s) of what each of ``vids`` must stop for beyond its tokens:
+    its SUMO lane leader, red lights, give-way lines (for SUMO's foes and, by the links,
+    for learned ones) and — ``route_steps`` given (each vehicle's current and next route
+    edge) — the end of a lane that does not lead on along its route: SUMO's drivers
+    wait there. ``caches``: junction links and lane → next edges, kept by the caller."""
+    links, leads_to = caches
+    give = learned_give_way(sim, approaches(sim, vids, speed_lookup(world, index), links),
+                            links)
+    for v, step in zip(vids, route_steps or (), strict=False):
+        end = lane_end(sim, v, step, leads_to)
+        if end < give.get(v, np.inf):
+            give[v] = end
+    return lane_leaders(sim, vids, world, index, decel=decel, give_way=give)
+
+
+def carriageway_fence(sim, vids: list[str], widths: list[float], cache: dict
+                      ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """(room left, room right, heading to the lane), (B,) each in m, m and rad, of the
+    boxes of ``vids`` (``widths`` m) to their carriageway's edges (inf where unknown);
+    ``cache``: kept by the caller (:func:`world.lateral_room`)."""
+    rows = []
+    for v, width in zip(vids, widths, strict=True):
+        try:
+            rows.append(lateral_room(sim, v, width, cache))
+        except Exception:  # noqa: BLE001 - no fence known for this one
+            rows.append((np.inf, np.inf, 0.0))
+    return tuple(np.array(c, dtype=np.float64).reshape(len(vids)) for c in zip(*rows, strict=True))
