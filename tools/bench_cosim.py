@@ -1,7 +1,8 @@
 """Benchmark the SUMO plugin on a city-size scenario; prints JSON.
 
     python tools/bench_cosim.py [--grid 10] [--driven 0,100,500,1000] [--window 30]
-                                [--warmup 400] [--model PATH] [--guard] [--sublane M] [--out F]
+                                [--warmup 400] [--model PATH] [--guard] [--sublane M]
+                                [--junctions kigras|sumo] [--out F]
 
 Builds (once, cached under ``out/bench_city``) a ``netgenerate`` grid of N × N signalised
 junctions (200 m blocks, 2 lanes per direction, 50 km/h) and ``randomTrips`` demand that
@@ -11,6 +12,9 @@ controller is attached (``fraction=1``, ``capacity=N``: at most N driven at once
 first 5 s of takeover are not timed) and ``--window`` simulated seconds are timed. The
 same window in plain SUMO (no controller) and with the controller attached but driving
 nobody are timed in the same run: the ratios are what to compare across machines.
+``--junctions kigras`` (the default here) keeps N cars driven all the time; with ``sumo``
+(``run``'s default) those near a junction are SUMO's, and ``driven_mean`` says how many
+the model drove on average.
 """
 
 from __future__ import annotations
@@ -20,6 +24,8 @@ import subprocess
 import sys
 import time
 from pathlib import Path
+
+import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from bench_kinematics import emit, machine  # noqa: E402
@@ -56,7 +62,7 @@ def make_city(folder: Path, n: int, period: float) -> Path:
 
 
 def run_once(cfg: Path, net, model, driven: int | None, warmup: float, window: float,
-             guard=None, sublane: float | None = None) -> dict:
+             guard=None, sublane: float | None = None, junctions: str = "kigras") -> dict:
     """One libsumo run: warm up, attach (unless ``driven`` is None), time the window."""
     import libsumo as sim
 
@@ -70,23 +76,26 @@ def run_once(cfg: Path, net, model, driven: int | None, warmup: float, window: f
         ctl = None
         if driven is not None:
             ctl = KigrasController(sim, model, net, TakeoverConfig(
-                fraction=1.0 if driven else 0.0, capacity=max(driven, 1)), guard=guard)
+                fraction=1.0 if driven else 0.0, capacity=max(driven, 1),
+                junctions=junctions), guard=guard)
             add_listener(sim, ctl)
         for _ in range(50):  # takeover needs 1 s of history; not timed (plain SUMO too)
             sim.simulationStep()
         before = ctl.counters.decisions if ctl else 0
-        vehicles, t0 = [], time.perf_counter()
+        vehicles, counts, t0 = [], [], time.perf_counter()
         steps = round(window / sim.simulation.getDeltaT())
         for k in range(steps):
             sim.simulationStep()
             if k % 50 == 0:
                 vehicles.append(sim.vehicle.getIDCount())
+                counts.append(len(ctl.driven) if ctl else 0)
         wall = time.perf_counter() - t0
         out = {"wall_s": wall, "real_time_factor": window / wall,
                "vehicles_in_network": float(sum(vehicles) / len(vehicles))}
         if ctl is not None:
             dec = ctl.counters.decisions - before
-            out.update(driven_now=len(ctl.driven), decisions=dec, decisions_per_s=dec / wall,
+            out.update(driven_now=len(ctl.driven), driven_mean=float(np.mean(counts)),
+                       decisions=dec, decisions_per_s=dec / wall,
                        controller_errors=ctl.counters.errors)
         return out
     finally:
@@ -106,6 +115,8 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--guard", action="store_true", help="with the safety guard (as run --guard)")
     p.add_argument("--sublane", type=float, default=None, metavar="M",
                    help="SUMO's lateral resolution (default: whole lanes), plain SUMO too")
+    p.add_argument("--junctions", choices=("kigras", "sumo"), default="kigras",
+                   help="who drives junction crossings (run's default: sumo)")
     p.add_argument("--out", type=Path)
     args = p.parse_args(argv)
     from kigras_sumo.guard import GuardConfig
@@ -120,12 +131,12 @@ def main(argv: list[str] | None = None) -> int:
     runs = {}
     for n in (int(x) for x in args.driven.split(",")):
         runs[str(n)] = r = run_once(cfg, net, model, n, args.warmup, args.window, guard,
-                                    args.sublane)
+                                    args.sublane, args.junctions)
         r["wall_vs_plain_sumo"] = r["wall_s"] / plain["wall_s"]
         print(f"driven {n}: {r}", file=sys.stderr)
     emit({"benchmark": "cosim", "machine": machine(), "grid": args.grid,
           "lanes": len(net.roadmap.lane_ids), "window_s": args.window, "warmup_s": args.warmup,
-          "guard": args.guard, "sublane_m": args.sublane,
+          "guard": args.guard, "sublane_m": args.sublane, "junctions": args.junctions,
           "plain_sumo": plain, "driven": runs}, args.out)
     return 0
 
