@@ -37,9 +37,14 @@ def test_conflict_ahead_is_the_junction_with_foes_zero_inside_and_inf_without():
     with sumo_on("freeway") as (sim, _):  # a lane that only goes on: nothing to hand over
         sim.route.add("r", ["AB", "BC", "CD"])
         sim.vehicle.add("car", "r", departPos="100", departSpeed="0", departLane="2")
+        sim.route.add("weave", ["BC", "CD"])  # BC_0 leads only to the off-ramp
+        sim.vehicle.add("wrong", "weave", departPos="100", departSpeed="0", departLane="0")
+        sim.vehicle.add("right", "weave", departPos="100", departSpeed="0", departLane="1")
         sim.simulationStep()
         links = sim.vehicle.getNextLinks("car")
         assert links and np.isinf(conflict_ahead(sim, "car", ("AB", "BC"), {}))
+        assert conflict_ahead(sim, "wrong", ("BC", "CD"), {}) == 0.0  # SUMO changes lanes
+        assert np.isinf(conflict_ahead(sim, "right", ("BC", "CD"), {}))
     assert handoff_distance(0.0) < handoff_distance(10.0)
 
 

@@ -6,9 +6,10 @@ not yield to it and its own right of way must be guessed (:mod:`right_of_way`); 
 give-way lines, boxes locked inside junctions, pedestrians walked into learned cars
 standing on crosswalks, 10–79 % of learned trips completed. With ``junctions="sumo"``
 (``TakeoverConfig``) a learned car is handed to SUMO's junction model shortly before
-every junction link that has foes (and before the end of a lane that does not lead on
-along its route: SUMO changes lanes), and taken over again behind it once it has
-``history_s`` of SUMO-driven history and the next conflict is far enough ahead.
+every junction link that has foes, and as soon as it is on a lane that does not lead on
+along its route (the model knows the route by edges, not by lanes: SUMO's strategic lane
+changing takes it to a lane that does), and taken over again once it has ``history_s`` of
+SUMO-driven history and the next conflict is far enough ahead.
 """
 
 from __future__ import annotations
@@ -31,21 +32,23 @@ def handoff_distance(speed: float) -> float:
 
 def conflict_ahead(sim, vid: str, route_step: tuple[str, str] | None, caches: dict) -> float:
     """Distance (m) from ``vid``'s front bumper to the next place SUMO's rules should
-    handle: the end of its lane before a junction link whose internal lanes have foes, or
-    the end of a lane that does not lead to the route's next edge (``route_step``: the
-    route's current and next edge; :func:`world.lane_end`). 0 on a junction's internal
-    lane, inf where neither lies ahead on this lane. ``caches``: a dict kept by the
-    caller (links and their foes, lane → next edges)."""
+    handle: the end of its lane before a junction link whose internal lanes have foes.
+    0 on a junction's internal lane and on a lane that does not lead to the route's next
+    edge (``route_step``: the route's current and next edge; :func:`world.lane_end`); inf
+    where neither lies ahead on this lane. ``caches``: a dict kept by the caller (links
+    and their foes, lane → next edges)."""
     lane = sim.vehicle.getLaneID(vid)
     if not lane:
         return np.inf
     if lane.startswith(":"):
         return 0.0
-    dist = max(sim.lane.getLength(lane) - sim.vehicle.getLanePosition(vid), 0.0)
+    if np.isfinite(lane_end(sim, vid, route_step, caches.setdefault("leads_to", {}))):
+        return 0.0  # the wrong lane for the route (measured on the freeway: learned cars
+        # stayed in the lanes they came in and stood at the weave's lane ends)
     links = sim.vehicle.getNextLinks(vid)
     if links and links[0][4] and _has_foes(sim, links[0][4], caches):
-        return dist
-    return min(lane_end(sim, vid, route_step, caches.setdefault("leads_to", {})), np.inf)
+        return max(sim.lane.getLength(lane) - sim.vehicle.getLanePosition(vid), 0.0)
+    return np.inf
 
 
 def route_step_of(sim, vid: str) -> tuple[str, str] | None:
