@@ -185,6 +185,7 @@ def test_trip_summary_splits_driven_and_sumo_vehicles(tmp_path):
     assert s["driven"] == {"trips": 1, "mean_duration_s": 10.0, "mean_speed_mps": 10.0,
                            "mean_time_loss_s": 2.0}
     assert s["sumo"]["trips"] == 2 and s["sumo"]["mean_speed_mps"] == pytest.approx(3.75)
+    assert trip_summary(f, {"a": 50.0})["driven"]["mean_speed_mps"] == 5.0  # known length
 
 
 def test_the_demo_runs_the_shipped_model_with_the_guard(tmp_path, capsys):

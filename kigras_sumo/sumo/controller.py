@@ -177,8 +177,11 @@ class KigrasController:
         sim.vehicle.setSpeedFactor(vid, self.takeover.speed_factor)
         self.paused.pop(vid, None)
         self.counters.takeovers += 1
-        self.counters.driven += vid not in self.counters.ids
-        self.counters.ids.add(vid)
+        if vid not in self.counters.ids:
+            self.counters.driven += 1
+            self.counters.ids.add(vid)
+            self.counters.route_m[vid] = sum(sim.lane.getLength(f"{e}_0")
+                                             for e in sim.vehicle.getRoute(vid))
 
     def _may_take(self, vid: str, speed: float) -> bool:
         """Whether a candidate with enough history may be taken over now: always, or with

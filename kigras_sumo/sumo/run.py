@@ -88,7 +88,7 @@ def run(cfg: Path, out: Path, model, takeover: TakeoverConfig, end: float | None
                "decisions_per_s": ctl.counters.decisions / wall if wall > 0 else None,
                "releases": dict(ctl.counters.releases), "controller_errors": ctl.counters.errors,
                **stats.summary(ctl.counters.releases),
-               "trips": trip_summary(out / "tripinfo.xml", ctl.counters.ids),
+               "trips": trip_summary(out / "tripinfo.xml", ctl.counters.route_m),
                "guard": asdict(guard) if guard else None, "guarded_decisions": ctl.counters.guarded,
                "takeover": asdict(takeover), "sampling": asdict(sampling),
                "sublane_m": sublane or None}

@@ -108,9 +108,13 @@ class RunStats:
                 / finished if finished else None}
 
 
-def trip_summary(tripinfo: Path, driven: set[str]) -> dict:
+def trip_summary(tripinfo: Path, driven: set[str] | dict[str, float]) -> dict:
     """Trips of ``tripinfo.xml`` (SUMO's output) split into vehicles ever driven by the
-    model and the others: count, mean duration (s), mean speed (m/s), mean time loss (s)."""
+    model and the others: count, mean duration (s), mean speed (m/s), mean time loss (s).
+    ``driven``: their ids, or their ids → route lengths (m): SUMO's ``routeLength`` of a
+    vehicle moved by moveToXY is no distance (measured on the freeway: 12 km for a 2.2 km
+    route, a mean speed of 134 m/s), so a known length replaces it."""
+    lengths = driven if isinstance(driven, dict) else {}
     groups: dict[str, list[tuple[float, float, float]]] = {"driven": [], "sumo": []}
     if not tripinfo.is_file():
         return {}
@@ -118,6 +122,7 @@ def trip_summary(tripinfo: Path, driven: set[str]) -> dict:
         if el.tag != "tripinfo":
             continue
         dur, length = float(el.get("duration", 0)), float(el.get("routeLength", 0))
+        length = lengths.get(el.get("id"), length)
         groups["driven" if el.get("id") in driven else "sumo"].append(
             (dur, length / dur if dur > 0 else 0.0, float(el.get("timeLoss", 0))))
         el.clear()

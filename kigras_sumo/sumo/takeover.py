@@ -76,3 +76,4 @@ class Counters:
     errors: int = 0
     guarded: int = 0  # decisions where the guard removed ≥ 1 % of the model's probability
     ids: set = field(default_factory=set)
+    route_m: dict = field(default_factory=dict)  # id → its route's length (m), lanes only
