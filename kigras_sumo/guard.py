@@ -94,7 +94,8 @@ def leader_ahead(ts: TokenSet, corridor_m: float, cfg: GuardConfig | None = None
 
     Each box is LEADER_CIRCLES circles along its length (radius half its width); a circle
     reaching into the corridor (the target's half-width + ``corridor_m`` either side of its
-    heading) ahead of the target's centre puts its box in the way. (Boxes' axis-aligned
+    heading) ahead of the target's centre puts its box in the way, if the box's centre is
+    ahead of the target's. (Boxes' axis-aligned
     extents overstate an angled box: a 12 m truck at 5° in the next lane reached into the
     corridor and held the car beside it — measured at the freeway's merge, where cars
     stood "behind" the ones beside them and the jam began.)
@@ -112,6 +113,10 @@ def leader_ahead(ts: TokenSet, corridor_m: float, cfg: GuardConfig | None = None
     cy = centre[..., 1, None] + along * np.sin(heading)[..., None]
     r = 0.5 * width[..., None]
     hit = (np.abs(cy) < half_wid + r) & (cx + r > 0.0)  # (B, K, C)
+    # a box whose centre is behind ours is no leader, even with its nose in our corridor:
+    # two cars side by side, each angled towards the other, otherwise each wait for the
+    # other for ever (measured on the freeway: queues of such pairs standing 90–114 s)
+    hit &= (centre[..., 0] > 0.0)[..., None]
     gap = np.where(hit, np.maximum(cx - r - half_len[..., None], 0.0), np.inf).min(-1)
     ahead = ts.agent_mask[:, 1:] & np.isfinite(gap)
     if cfg is not None:
