@@ -200,3 +200,14 @@ def test_the_guard_in_sumo_waits_at_a_red_light():
             ctl.detach()  # libsumo keeps listeners across close() and start()
         sim.simulationStep()
         sim.close()
+
+
+def test_of_two_angled_cars_side_by_side_only_the_one_behind_waits():
+    # B beside A, 1.5 m behind its centre, angled 20° towards it: B's nose reaches into
+    # A's corridor. A (ahead) goes on; B waits for A. (Both waiting deadlocked queues.)
+    a_first = _world([[0, 0], [-1.5, 2.4]], [0, -0.35], [0, 0])
+    gap, _ = leader_ahead(_tokens(a_first), 0.3, GuardConfig())
+    assert np.isinf(gap[0])
+    b_first = _world([[-1.5, 2.4], [0, 0]], [-0.35, 0], [0, 0])
+    gap, _ = leader_ahead(_tokens(b_first), 0.3, GuardConfig())
+    assert gap[0] < 1.0
