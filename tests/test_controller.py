@@ -38,7 +38,7 @@ def _model():
 def test_takeover_after_the_history_and_feasible_motion(sim):
     _start(sim)
     ctl = attach(sim, _model(), fraction=1.0)
-    first_seen, taken, track = {}, {}, {}
+    first_seen, taken, track, before = {}, {}, {}, set()
     for _ in range(300):
         sim.simulationStep()
         now = sim.simulation.getTime()
@@ -46,8 +46,12 @@ def test_takeover_after_the_history_and_feasible_motion(sim):
             first_seen.setdefault(v, now)
         for v in ctl.driven:
             taken.setdefault(v, now)
-            track.setdefault(v, []).append((*sim.vehicle.getPosition(v), sim.vehicle.getAngle(v),
-                                            sim.vehicle.getLength(v)))
+            if v not in before:  # a new takeover (after a junction SUMO drove): a new track
+                track[v, now] = []
+            key = max(k for k in track if k[0] == v)
+            track[key].append((*sim.vehicle.getPosition(v), sim.vehicle.getAngle(v),
+                               sim.vehicle.getLength(v)))
+        before = set(ctl.driven)
     assert ctl.counters.driven > 3 and ctl.counters.decisions > 10 and ctl.counters.errors == 0
     assert all(taken[v] - first_seen[v] >= 1.0 - 1e-6 for v in taken)  # ≥ 1 s of history
     for pts in track.values():
