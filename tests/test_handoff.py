@@ -91,12 +91,3 @@ def test_with_junctions_kigras_the_model_drives_through():
                 break
         assert ctl.counters.handoffs == 0 and ctl.counters.takeovers == 1 and inside > 0
         assert dict(ctl.counters.releases) == {"route_end": 1}
-
-
-def test_a_car_standing_askew_or_with_its_lane_clear_is_blocked_not_queued():
-    from kigras_sumo.sumo.handoff import blocked
-
-    speed = np.array([0.0, 0.0, 0.0, 5.0])
-    gap = np.array([2.0, 50.0, 2.0, 50.0])  # m to SUMO's leader or stop line in its lane
-    heading = np.radians([0.0, 0.0, 12.0, 12.0])
-    assert blocked(speed, gap, heading).tolist() == [False, True, True, False]

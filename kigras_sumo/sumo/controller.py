@@ -34,13 +34,7 @@ from kigras_sumo.rollout import token_batch
 from kigras_sumo.sampling import SamplingConfig, sample
 from kigras_sumo.sumo.guard_inputs import carriageway_fence, sumo_leaders
 from kigras_sumo.sumo.handback import put_back, release_cause, restore_route
-from kigras_sumo.sumo.handoff import (
-    BLOCKED_S,
-    blocked,
-    conflict_ahead,
-    handoff_distance,
-    may_take_over,
-)
+from kigras_sumo.sumo.handoff import conflict_ahead, handoff_distance, may_take_over
 from kigras_sumo.sumo.takeover import Counters, Driven, TakeoverConfig
 from kigras_sumo.sumo.world import lanes_of_route, read_agents, read_signals
 from kigras_sumo.tokens import StaticMap, build_tokens
@@ -240,24 +234,16 @@ class KigrasController:
             h = self.model.encode(token_batch(ts, self.prev[slots]))[:, 0]
             logits = self.cache.step(self.model, h, slots)
             if self.guard is not None:
-                leaders, fence = self._leaders(vids, world, index), self._fence(vids)
-                logits, removed = guard_logits(logits, ts, self.guard, self.vocab, leaders,
-                                               fence)
+                logits, removed = guard_logits(logits, ts, self.guard, self.vocab,
+                                               self._leaders(vids, world, index),
+                                               self._fence(vids))
                 self.counters.guarded += int((removed >= 0.01).sum())
-                if fence is not None:
-                    self._note_blocked(vids, world.speed[rows], leaders[0], fence[2])
             act = sample(logits, self.sampling, self._gen)
         self.prev[slots] = act
         u = self.vocab.decode(act.numpy())
         for k, v in enumerate(vids):
             self.driven[v].action = u[k]
         self.counters.decisions += len(vids)
-
-    def _note_blocked(self, vids: list[str], speed, lane_gap, rel_heading) -> None:
-        """Count how long each car has stood blocked (:func:`handoff.blocked`)."""
-        for v, b in zip(vids, blocked(speed, lane_gap, rel_heading), strict=True):
-            car = self.driven[v]
-            car.blocked_s = car.blocked_s + DT_MODEL if b else 0.0
 
     def _leaders(self, vids: list[str], world, index: dict[str, int]):
         """What the guard must stop for beyond the tokens (:mod:`guard_inputs`)."""
@@ -292,11 +278,9 @@ class KigrasController:
                                   car.route_step, self.takeover, caches)
             if cause is not None:
                 self.release(vid, cause)
-            elif self.takeover.junctions == "sumo" and (
-                    car.blocked_s >= BLOCKED_S or conflict_ahead(
-                        self.sim, vid, car.route_step, self._handoff) < handoff_distance(
-                        float(car.state[3]))):
-                self.counters.handoffs_blocked += car.blocked_s >= BLOCKED_S
+            elif self.takeover.junctions == "sumo" and conflict_ahead(
+                    self.sim, vid, car.route_step, self._handoff) < handoff_distance(
+                    float(car.state[3])):
                 self.hand_off(vid)
 
     def _paused_checks(self, present: set[str]) -> None:

@@ -22,9 +22,6 @@ from kigras_sumo.sumo.world import lane_end
 HANDOFF_M = 15.0  # hand over this far before a conflict …
 HANDOFF_S = 3.0  # … plus this many seconds of driving at the current speed
 RETAKE_MARGIN_M = 10.0  # take over again only this much farther from the next conflict
-BLOCKED_S = 5.0  # standing this long, blocked (see blocked()), a car goes to SUMO too
-BLOCKED_GAP_M = 10.0  # … its own lane clear this far ahead …
-BLOCKED_HEADING_DEG = 5.0  # … or turned this far from its lane
 JUNCTION_MODES = ("sumo", "kigras")
 
 
@@ -52,19 +49,6 @@ def conflict_ahead(sim, vid: str, route_step: tuple[str, str] | None, caches: di
     if links and links[0][4] and _has_foes(sim, links[0][4], caches):
         return max(sim.lane.getLength(lane) - sim.vehicle.getLanePosition(vid), 0.0)
     return np.inf
-
-
-def blocked(speed: np.ndarray, lane_gap: np.ndarray, rel_heading: np.ndarray) -> np.ndarray:
-    """(B,) bool: standing (< 0.1 m/s) with nothing in its own lane for BLOCKED_GAP_M
-    (``lane_gap``: m to SUMO's leader, red light or give-way line) or turned more than
-    BLOCKED_HEADING_DEG from its lane (``rel_heading``, rad) — held by a box beside or
-    askew, not by a queue. A car at rest cannot turn (CTRA's yaw rate needs speed, the
-    guard forbids turning on the spot): one standing askew towards a car in the next lane
-    waits for ever, and the lanes behind it jam (measured on the freeway, seed 1: cars
-    standing at up to 29°, 126 learned cars standing after 400 s). SUMO puts it back
-    along its lane."""
-    return (speed < 0.1) & ((lane_gap > BLOCKED_GAP_M)
-                            | (np.abs(rel_heading) > np.radians(BLOCKED_HEADING_DEG)))
 
 
 def route_step_of(sim, vid: str) -> tuple[str, str] | None:

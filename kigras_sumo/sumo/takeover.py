@@ -56,7 +56,6 @@ class Driven:
     lane_change_mode: int
     speed_factor: float
     lanes: tuple | None = None  # (route index, lane rows of the rest of the route)
-    blocked_s: float = 0.0  # how long it has stood blocked (handoff.blocked)
 
     @property
     def route_step(self) -> tuple[str, str] | None:
@@ -71,8 +70,7 @@ class Counters:
 
     driven: int = 0  # vehicles (each counted once, however often taken over)
     takeovers: int = 0
-    handoffs: int = 0  # junction crossings handed to SUMO (junctions="sumo") …
-    handoffs_blocked: int = 0  # … and of them, cars that stood blocked (handoff.blocked)
+    handoffs: int = 0  # junction crossings handed to SUMO (junctions="sumo")
     decisions: int = 0
     releases: Counter = field(default_factory=Counter)
     errors: int = 0
