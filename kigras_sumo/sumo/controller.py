@@ -77,7 +77,7 @@ class KigrasController:
         self._lane_width: dict[str, float] = {}
         self._links: dict = {}  # junction connections and their foes, read once
         self._leads_to: dict = {}  # lane → the edges it leads to, read once
-        self._handoff: dict = {"leads_to": self._leads_to}  # links with foes, read once
+        self._handoff: dict = {"leads_to": self._leads_to, "links": self._links}
         self._carriage: dict = {}  # lane, vehicle class → the carriageway around it
 
     # -- the step listener ------------------------------------------------------------

@@ -16,7 +16,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from kigras_sumo.sumo.right_of_way import internal_chain
+from kigras_sumo.sumo.right_of_way import internal_chain, internal_foes
 from kigras_sumo.sumo.world import lane_end
 
 HANDOFF_M = 15.0  # hand over this far before a conflict …
@@ -68,8 +68,6 @@ def may_take_over(sim, vid: str, speed: float, caches: dict) -> bool:
 def _has_foes(sim, via: str, caches: dict) -> bool:
     """Whether the junction connection entered by internal lane ``via`` crosses or merges
     with any other (``lane.getInternalFoes`` of its internal lanes; read once)."""
-    foes = caches.setdefault("has_foes", {})
-    if via not in foes:
-        chain, _ = internal_chain(sim, via, caches.setdefault("chains", {}))
-        foes[via] = any(len(sim.lane.getInternalFoes(x)) for x in chain)
-    return foes[via]
+    links = caches.setdefault("links", {})
+    chain, _ = internal_chain(sim, via, links)
+    return bool(internal_foes(sim, chain, links))

@@ -113,7 +113,7 @@ def learned_give_way(sim, approach: dict[str, Approach], cache: dict) -> dict[st
     for v, a in approach.items():
         if a.major or not major:
             continue
-        foes = _foes(sim, a.internal, cache)
+        foes = internal_foes(sim, a.internal, cache)
         for b, u in major:
             if (u != v and foes.intersection(b.internal)
                     and must_wait(b.dist, b.speed, a.dist + a.length, a.speed)):
@@ -122,7 +122,8 @@ def learned_give_way(sim, approach: dict[str, Approach], cache: dict) -> dict[st
     return out
 
 
-def _foes(sim, internal: tuple[str, ...], cache: dict) -> set[str]:
+def internal_foes(sim, internal: tuple[str, ...], cache: dict) -> set[str]:
+    """The internal lanes crossing or merging with any of ``internal`` (read once)."""
     key = ("foes",) + internal
     if key not in cache:
         cache[key] = set(np.concatenate([sim.lane.getInternalFoes(x) for x in internal]
