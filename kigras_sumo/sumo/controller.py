@@ -177,9 +177,7 @@ class KigrasController:
         sim.vehicle.setSpeedFactor(vid, self.takeover.speed_factor)
         self.paused.pop(vid, None)
         self.counters.takeovers += 1
-        if vid not in self.counters.ids:
-            self.counters.driven += 1
-            self.counters.ids.add(vid)
+        if vid not in self.counters.route_m:
             self.counters.route_m[vid] = sum(sim.lane.getLength(f"{e}_0")
                                              for e in sim.vehicle.getRoute(vid))
 

@@ -66,14 +66,23 @@ class Driven:
 
 @dataclass
 class Counters:
-    """Running totals, readable at any time; ``ids``: every vehicle ever driven."""
+    """Running totals, readable at any time; ``route_m``: every vehicle ever driven → its
+    route's length (m, lanes only)."""
 
-    driven: int = 0  # vehicles (each counted once, however often taken over)
     takeovers: int = 0
     handoffs: int = 0  # junction crossings handed to SUMO (junctions="sumo")
     decisions: int = 0
     releases: Counter = field(default_factory=Counter)
     errors: int = 0
     guarded: int = 0  # decisions where the guard removed ≥ 1 % of the model's probability
-    ids: set = field(default_factory=set)
-    route_m: dict = field(default_factory=dict)  # id → its route's length (m), lanes only
+    route_m: dict = field(default_factory=dict)
+
+    @property
+    def ids(self):
+        """Every vehicle ever driven."""
+        return self.route_m.keys()
+
+    @property
+    def driven(self) -> int:
+        """How many vehicles were driven (each once, however often taken over)."""
+        return len(self.route_m)
