@@ -142,7 +142,7 @@ def safe_speed(gap: np.ndarray, v_lead: np.ndarray, cfg: GuardConfig) -> np.ndar
 def guard_logits(logits: torch.Tensor, ts: TokenSet, cfg: GuardConfig,
                  vocab: ActionVocab = ActionVocab(),
                  leaders: tuple[np.ndarray, np.ndarray] | None = None,
-                 fence: tuple[np.ndarray, np.ndarray, np.ndarray] | None = None
+                 fence: tuple[np.ndarray, ...] | None = None
                  ) -> tuple[torch.Tensor, torch.Tensor]:
     """Logits (B, A) with the unsafe actions set to −inf, and the probability mass (B,)
     the model had put on them (0 where the guard left the choice alone).
@@ -150,7 +150,8 @@ def guard_logits(logits: torch.Tensor, ts: TokenSet, cfg: GuardConfig,
     ``leaders``: more (gap (B,) m, speed (B,) m/s) leaders known by other means — in SUMO,
     the leader along the vehicle's lanes beyond the tokens' 50 m, red lights, give-way
     lines; the slower safe speed of the two rules. ``fence``: (room left, room right,
-    heading to the lane) (B,) each, m and rad, where the carriageway is known
+    heading to the lane, lane curvature) (B,) each, m, m, rad and 1/m, where the
+    carriageway is known
     (:mod:`kigras_sumo.lane_fence`; inf room: none) — it wins over the other lateral
     rules when together they would leave nothing."""
     v = ts.agent_velocity[:, 0, 0].astype(np.float64)

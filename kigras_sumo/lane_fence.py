@@ -10,6 +10,16 @@ SUMO: its lanes that admit the vehicle's class, and the car's lateral place and 
 on its lane — the fence removes every yaw rate whose arc, held for ``horizon_s`` at the
 current speed, puts a side of the box closer than ``margin_m`` to it (or beyond); a car
 there already keeps only the yaw rates that violate least.
+
+It also caps how fast a car crosses its lane: no yaw rate that leaves its heading to
+the lane (after one decision, the lane's own curvature allowed for) at a sideways speed
+above LATERAL_SPEED_MAX or an angle above HEADING_MAX_DEG, unless it turns it back
+towards the lane's direction. Measured on 25 US-101 windows (688 tracks above 5 m/s,
+heading to the road's mean direction): sideways speed 0.60 / 1.38 / 1.82 m/s at the
+90th / 99th / 99.9th percentile, the most any track reached 2.23 m/s; the largest angle
+per track 9.4° at its 99th percentile. Learned cars changed lanes at 1.6–2.8 m/s into
+the cars they hit (the freeway, fifth session) and stood in jams turned up to 29°
+across two lanes.
 """
 
 from __future__ import annotations
@@ -23,6 +33,8 @@ FENCE_HORIZON_S = 1.5  # the arc is checked at every 0.5 s for this long …
 FENCE_MARGIN_M = 0.15  # … each side of the box keeps this far inside the edge (two cars
 # at 0.3 m beyond each side of a centre line met head-on, measured at the arterial)
 FENCE_TOLERANCE_M = 0.1  # beyond it already: the yaw rates within this of the least violation
+LATERAL_SPEED_MAX = 2.0  # m/s across the lane: above the human 99.9th percentile (1.82)
+HEADING_MAX_DEG = 15.0  # … and at most this turned to the lane, at any speed
 
 
 def lateral_drift(rel_heading: np.ndarray, speed: np.ndarray, yaw_rates: np.ndarray,
@@ -40,12 +52,35 @@ def lateral_drift(rel_heading: np.ndarray, speed: np.ndarray, yaw_rates: np.ndar
 
 
 def fence_mask(room_left: np.ndarray, room_right: np.ndarray, rel_heading: np.ndarray,
-               speed: np.ndarray, yaw_rates: np.ndarray, margin_m: float = FENCE_MARGIN_M
-               ) -> torch.Tensor:
+               curvature: np.ndarray, speed: np.ndarray, yaw_rates: np.ndarray,
+               margin_m: float = FENCE_MARGIN_M) -> torch.Tensor:
     """(B, J) bool, the yaw rates removed (never all): those whose arc takes the box's
     left side beyond ``room_left`` (B,) m or its right side beyond ``room_right`` (B,) m
     (the room left now between each side and the carriageway's edge; inf: no fence)
-    or closer to it than ``margin_m``."""
+    or closer to it than ``margin_m``; and those that turn the car across its lane
+    faster than :func:`heading_cap` allows (``curvature`` (B,) 1/m: the lane's)."""
+    edges = _edge_mask(room_left, room_right, rel_heading, speed, yaw_rates, margin_m)
+    both = edges | heading_cap(rel_heading, curvature, speed, yaw_rates)
+    return torch.where(both.all(-1, keepdim=True), edges, both)
+
+
+def heading_cap(rel_heading: np.ndarray, curvature: np.ndarray, speed: np.ndarray,
+                yaw_rates: np.ndarray) -> torch.Tensor:
+    """(B, J) bool: yaw rates whose heading to the lane after one decision — ``rel_heading``
+    (B,) rad now, the lane turning by ``curvature`` (B,) 1/m × the distance driven — is
+    beyond the cap (sideways speed LATERAL_SPEED_MAX, angle HEADING_MAX_DEG) and no nearer
+    the lane's direction than now (beyond it, a car turns back). Never all: turning back
+    is always allowed."""
+    v = np.maximum(speed, 0.0)[:, None]
+    after = rel_heading[:, None] + (yaw_rates[None] - curvature[:, None] * v) * DT_MODEL
+    cap = np.minimum(np.radians(HEADING_MAX_DEG),
+                     np.arcsin(np.minimum(LATERAL_SPEED_MAX / np.maximum(v, 1e-3), 1.0)))
+    return torch.as_tensor((np.abs(after) > cap) & (np.abs(after) >= np.abs(rel_heading)[:, None]))
+
+
+def _edge_mask(room_left: np.ndarray, room_right: np.ndarray, rel_heading: np.ndarray,
+               speed: np.ndarray, yaw_rates: np.ndarray, margin_m: float) -> torch.Tensor:
+    """(B, J) bool: the carriageway-edge half of :func:`fence_mask` (never all)."""
     drift = lateral_drift(rel_heading, np.maximum(speed, 0.0), yaw_rates)
     over = np.maximum(drift - room_left[:, None, None],
                       -drift - room_right[:, None, None]).max(-1) + margin_m  # (B, J)

@@ -20,6 +20,14 @@ Measured on the freeway (2026-12-13, 5 min, ``tools/trace_releases.py freeway``)
 127 collisions with learned cars a learned car was angled ≥ 5° to its lane (cutting
 across), 58 of them rear-ends on a lane. These boxes mask straight on too: a car already
 angled across the lane line is steered back.
+
+And looking ahead (:func:`_cut_behind`): a lane change must not put the target behind a
+slower box of the next lane closer than it could follow — braking harder than B_SAFE,
+or within MIN_GAP_M + half a second of its speed. Measured on the freeway (fifth
+session, 5 min, seed 0, the relative geometry of each collision over its last 3 s): 13
+of the 26 collisions a learned car caused began 3–6 m beside the car it hit, 0–25 m
+ahead of it and 2–8 m/s slower — a lane change into the slower lane, the safe-speed rule
+seeing that car only once the corridor reached it.
 """
 
 from __future__ import annotations
@@ -102,12 +110,43 @@ def _cut_in(points: torch.Tensor, heads: torch.Tensor, speed: np.ndarray,
     return ((dy.abs() < side) & ~passed & ((gap < MIN_GAP_M) | (need > B_SAFE))).any(-1)
 
 
+def _ahead_beside(centre: torch.Tensor, heading: torch.Tensor, ego_width: torch.Tensor,
+                  width: torch.Tensor) -> torch.Tensor:
+    """(B, N) bool: boxes ahead of the target beside it (another lane, the same way) —
+    :func:`_rear`'s mirror."""
+    beside = centre[..., 1].abs() > 0.5 * (ego_width + width)
+    return (centre[..., 0] > 0.0) & (torch.cos(heading) > math.cos(math.radians(45.0))) & beside
+
+
+def _cut_behind(points: torch.Tensor, heads: torch.Tensor, speed: np.ndarray,
+                ego_size: tuple[torch.Tensor, torch.Tensor], others: tuple[torch.Tensor, ...],
+                margin_m: float) -> torch.Tensor:
+    """(B, J, N) bool: yaw rates whose arc (as in :func:`_cut_in`) puts the target behind
+    another box (at constant velocity) closer than MIN_GAP_M + DT_MODEL · its speed, or so
+    close that it would have to brake harder than B_SAFE to stay behind it."""
+    centre, vel, length, width = others
+    e_len, e_wid = ego_size  # (B,)
+    t = torch.arange(1, points.shape[2] + 1, dtype=torch.float32) * DT_MODEL
+    o = centre[:, :, None] + vel[:, :, None] * t[:, None]  # (B, N, K, 2)
+    dy = points[:, :, None, :, 1] - o[:, None, :, :, 1]  # (B, J, N, K)
+    side = (0.5 * (e_wid[:, None] + width) + margin_m)[:, None, :, None]
+    gap = (o[:, None, :, :, 0] - 0.5 * length[:, None, :, None]
+           - points[:, :, None, :, 0] - 0.5 * e_len[:, None, None, None])
+    passed = gap < -(e_len[:, None] + length)[:, None, :, None]  # it is behind us by then
+    v = torch.as_tensor(speed, dtype=torch.float32)[:, None, None, None]
+    dv = (v * torch.cos(heads)[:, :, None] - vel[:, None, :, None, 0]).clamp_min(0.0)
+    need = dv * dv / (2.0 * (gap - MIN_GAP_M).clamp_min(0.1))
+    close = gap < MIN_GAP_M + DT_MODEL * v
+    return ((dy.abs() < side) & ~passed & (close | (need > B_SAFE))).any(-1)
+
+
 def steering_conflicts(ts: TokenSet, yaw_rates: np.ndarray, margin_m: float) -> torch.Tensor:
     """(B, J) bool: the yaw rates that would bring the target into another box within
-    CHECK_S, or cut in front of one coming from behind beside it within FOLLOWER_S
-    (:func:`_cut_in`). A box ahead that going straight meets too masks nothing (braking's
-    business); one from behind masks straight on too, so that a car already angled across
-    the lane line steers back."""
+    CHECK_S, or cut in front of one coming from behind beside it, or behind one ahead
+    beside it, within FOLLOWER_S (:func:`_cut_in`, :func:`_cut_behind`). A box ahead that
+    going straight meets too masks nothing (braking's business); the gap acceptance of
+    the ones beside masks straight on too, so that a car already angled across the lane
+    line steers back."""
     centre, heading, length, width = (torch.as_tensor(a, dtype=torch.float32)
                                       for a in box_shapes(ts))
     speed = np.maximum(ts.agent_velocity[:, 0, 0].astype(np.float64), 0.0)
@@ -123,6 +162,7 @@ def steering_conflicts(ts: TokenSet, yaw_rates: np.ndarray, margin_m: float) -> 
     vel = torch.gather(vel, 1, near[..., None].expand(-1, -1, 2))
     c = torch.gather(centre[:, 1:], 1, near[..., None].expand(-1, -1, 2))
     rear = _rear(c, pick(heading), width[:, :1], pick(width))  # (B, N)
+    front = _ahead_beside(c, pick(heading), width[:, :1], pick(width))  # (B, N)
     moved = c[:, :, None] + vel[:, :, None] * t[None, None, :, None]  # (B, N, k, 2)
     n = moved.shape[1]
     w_o = pick(width)
@@ -135,8 +175,10 @@ def steering_conflicts(ts: TokenSet, yaw_rates: np.ndarray, margin_m: float) -> 
         o = other[:, :, step].reshape(ego.shape[0], -1, 2)  # (B, 3N, 2)
         d2 = (e * e).sum(-1)[..., None] + (o * o).sum(-1)[:, None] - 2.0 * e @ o.transpose(1, 2)
         hit |= (d2 < (reach * reach)[:, None]).reshape(e.shape[0], -1, 3, n, 3).any(4).any(2)
-    hit |= _cut_in(points, heads, speed, (length[:, 0], width[:, 0]),
-                   (c, vel, pick(length), w_o), margin_m) & rear[:, None]
-    hit &= torch.gather(torch.as_tensor(ts.agent_mask[:, 1:]), 1, near)[:, None, :]
+    ego_size, others = (length[:, 0], width[:, 0]), (c, vel, pick(length), w_o)
+    gap_kept = (_cut_in(points, heads, speed, ego_size, others, margin_m) & rear[:, None]
+                | _cut_behind(points, heads, speed, ego_size, others, margin_m) & front[:, None])
+    valid = torch.gather(torch.as_tensor(ts.agent_mask[:, 1:]), 1, near)[:, None, :]
+    hit, gap_kept = hit & valid, gap_kept & valid
     straight = hit[:, [int(np.abs(yaw_rates).argmin())]] & ~rear[:, None]  # ahead, in the
-    return (hit & ~straight).any(-1)  # way of going straight: braking's business
+    return ((hit & ~straight) | gap_kept).any(-1)  # way of going straight: braking's business

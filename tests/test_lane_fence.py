@@ -4,7 +4,7 @@ import numpy as np
 from sumo_helpers import sumo_on
 
 from kigras_sumo.actions import ActionVocab
-from kigras_sumo.lane_fence import fence_mask, lateral_drift
+from kigras_sumo.lane_fence import fence_mask, heading_cap, lateral_drift
 
 W = ActionVocab().yaw_rate_values
 
@@ -20,14 +20,27 @@ def test_drift_is_the_ctra_arc_sideways():
 
 def test_the_fence_removes_the_side_with_no_room_and_never_everything():
     one = lambda a: np.array([a], dtype=float)  # noqa: E731
-    m = fence_mask(one(0.2), one(3.0), one(0.0), one(12.0), W)[0].numpy()
+    m = fence_mask(one(0.2), one(3.0), one(0.0), one(0.0), one(12.0), W)[0].numpy()
     assert m[W > 0.1].all() and not m[(W <= 0.0) & (W > -0.2)].any()  # no room on the left
     assert m[W < -0.5].all()  # 3 m on the right: a hard right turn leaves it too
-    free = fence_mask(one(np.inf), one(np.inf), one(0.0), one(12.0), W)[0].numpy()
-    assert not free.any()
+    free = fence_mask(one(np.inf), one(np.inf), one(0.0), one(0.0), one(12.0), W)[0].numpy()
+    assert not free[np.abs(W) < 0.3].any()  # no fence: only the heading cap
     # beyond the left edge already and heading out: only the least-violating remain
-    out = fence_mask(one(-1.0), one(3.0), one(0.2), one(12.0), W)[0].numpy()
+    out = fence_mask(one(-1.0), one(3.0), one(0.2), one(0.0), one(12.0), W)[0].numpy()
     assert not out.all() and W[~out].max() < 0.0
+
+
+def test_the_heading_cap_limits_sideways_speed_and_allows_turning_back_and_bends():
+    one = lambda a: np.array([a], dtype=float)  # noqa: E731
+    fast = heading_cap(one(0.0), one(0.0), one(20.0), W)[0].numpy()
+    cap = np.arcsin(2.0 / 20.0) / 0.5  # 2 m/s across at 20 m/s, reached within 0.5 s
+    assert not fast[np.abs(W) < cap - 0.03].any() and fast[np.abs(W) > cap + 0.03].all()
+    slow = heading_cap(one(0.0), one(0.0), one(2.0), W)[0].numpy()  # 15° at most
+    assert not slow[np.abs(W) < np.radians(15.0) / 0.5 - 0.03].any()
+    turned = heading_cap(one(0.3), one(0.0), one(20.0), W)[0].numpy()  # beyond the cap
+    assert turned[W >= 0.0].all() and not turned[(W < 0.0) & (W > -1.2)].any()
+    bend = heading_cap(one(0.0), one(1 / 50.0), one(20.0), W)[0].numpy()  # R 50 m left
+    assert not bend[np.abs(W - 20.0 / 50.0) < 0.1].any()  # following the bend stays open
 
 
 def test_lateral_room_reads_the_carriageway_from_sumo():
@@ -38,10 +51,10 @@ def test_lateral_room_reads_the_carriageway_from_sumo():
         sim.route.add("r", ["J0J1"])
         sim.vehicle.add("car", "r", departPos="50", departSpeed="0", departLane="2")
         sim.simulationStep()
-        left, right, rel = lateral_room(sim, "car", 1.8, {})
-        assert np.allclose((left, right, rel), (0.7, 3.2 + 0.7, 0.0))  # no sidewalk
+        left, right, rel, curv = lateral_room(sim, "car", 1.8, {})
+        assert np.allclose((left, right, rel, curv), (0.7, 3.2 + 0.7, 0.0, 0.0))  # no sidewalk
         x, y = sim.vehicle.getPosition("car")
         sim.vehicle.moveToXY("car", "", -1, x, y + 1.0, 100.0, keepRoute=2)  # left, turned right
         sim.simulationStep()
-        left, right, rel = lateral_room(sim, "car", 1.8, {})
-        assert np.allclose((left, right, rel), (-0.3, 4.9, -np.radians(10.0)))
+        left, right, rel, curv = lateral_room(sim, "car", 1.8, {})
+        assert np.allclose((left, right, rel, curv), (-0.3, 4.9, -np.radians(10.0), 0.0))

@@ -59,6 +59,22 @@ def test_a_car_angled_into_the_next_lane_in_front_of_a_faster_one_steers_back():
     assert not hit[W < -0.2].all()  # steering back right stays open
 
 
+def test_no_lane_change_into_the_next_lane_close_behind_a_slower_car():
+    slow = _conflicts([(0.0, 0.0, 0.0, 20.0), (12.0, LANE_WIDTH, 0.0, 10.0)])
+    fast = _conflicts([(0.0, 0.0, 0.0, 20.0), (20.0, LANE_WIDTH, 0.0, 25.0)])
+    far = _conflicts([(0.0, 0.0, 0.0, 20.0), (90.0, LANE_WIDTH, 0.0, 10.0)])
+    left = (W > 0.2) & (W < 0.6)  # into the next lane within the 2 s looked ahead
+    assert slow[left].all() and not slow[STRAIGHT] and not slow[W < 0].any()
+    assert not fast[left].any() and not far[left].any()
+
+
+def test_a_car_angled_into_the_next_lane_behind_a_slower_one_steers_back():
+    cars = [(0.0, 0.5, np.radians(4.0), 20.0), (14.0, LANE_WIDTH, 0.0, 8.0)]
+    hit = _conflicts(cars)
+    assert hit[STRAIGHT] and hit[W > 0].all()
+    assert not hit[W < -0.2].all()
+
+
 def test_a_car_straight_behind_masks_nothing_steering_cannot_fix_a_rear_end():
     hit = _conflicts([(0.0, 0.0, 0.0, 5.0), (-8.0, 0.0, 0.0, 20.0)])
     assert not hit.any()

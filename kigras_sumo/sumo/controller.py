@@ -249,19 +249,24 @@ class KigrasController:
         return sumo_leaders(self.sim, vids, world, index, steps, self.guard.decel,
                             (self._links, self._leads_to))
 
-    def _fence(self, vids: list[str]) -> tuple[np.ndarray, np.ndarray, np.ndarray] | None:
-        """Room to the carriageway's edges (m) and heading to the lane (rad) per vehicle."""
+    def _fence(self, vids: list[str]) -> tuple[np.ndarray, ...] | None:
+        """Room to the carriageway's edges (m), heading to the lane (rad) and the lane's
+        curvature (1/m) per vehicle."""
         if not self.guard.lane_fence:
             return None
         return carriageway_fence(self.sim, vids, [self.driven[v].width for v in vids],
                                  self._carriage)
 
     def _move(self) -> None:
-        for vid, car in list(self.driven.items()):
-            front = centre_to_front(car.state[:2], car.state[2], car.length)
+        if not self.driven:
+            return
+        cars = list(self.driven.items())
+        state = np.stack([c.state for _, c in cars])
+        front = centre_to_front(state[:, :2], state[:, 2], np.array([c.length for _, c in cars]))
+        angle = yaw_to_sumo_angle(state[:, 2])
+        for (vid, _), (x, y), a in zip(cars, front.tolist(), angle.tolist(), strict=True):
             try:
-                self.sim.vehicle.moveToXY(vid, "", -1, float(front[0]), float(front[1]),
-                                          float(yaw_to_sumo_angle(car.state[2])), keepRoute=2)
+                self.sim.vehicle.moveToXY(vid, "", -1, x, y, a, keepRoute=2)
             except Exception:  # noqa: BLE001 - one vehicle's failure releases only it
                 self.release(vid, "error")
 

@@ -27,14 +27,14 @@ def sumo_leaders(sim, vids: list[str], world, index: dict[str, int], route_steps
 
 
 def carriageway_fence(sim, vids: list[str], widths: list[float], cache: dict
-                      ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """(room left, room right, heading to the lane), (B,) each in m, m and rad, of the
-    boxes of ``vids`` (``widths`` m) to their carriageway's edges (inf where unknown);
-    ``cache``: kept by the caller (:func:`world.lateral_room`)."""
+                      ) -> tuple[np.ndarray, ...]:
+    """(room left, room right, heading to the lane, lane curvature), (B,) each in m, m,
+    rad and 1/m, of the boxes of ``vids`` (``widths`` m) to their carriageway's edges (inf
+    where unknown); ``cache``: kept by the caller (:func:`world.lateral_room`)."""
     rows = []
     for v, width in zip(vids, widths, strict=True):
         try:
             rows.append(lateral_room(sim, v, width, cache))
         except Exception:  # noqa: BLE001 - no fence known for this one
-            rows.append((np.inf, np.inf, 0.0))
+            rows.append((np.inf, np.inf, 0.0, 0.0))
     return tuple(np.array(c, dtype=np.float64).reshape(len(vids)) for c in zip(*rows, strict=True))

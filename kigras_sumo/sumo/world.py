@@ -93,6 +93,9 @@ def lanes_of_route(net: SumoNetwork, edges: list[str]) -> np.ndarray:
     return np.array(sorted(set(rows)), dtype=np.int64)
 
 
+CURVE_AHEAD_M = 5.0  # the lane's curvature is read over this much of it ahead
+
+
 def lane_leaders(sim, vids: list[str], world: WorldState, index: dict[str, int],
                  lookahead_m: float = 200.0, decel: float = 4.5,
                  give_way: dict[str, float] | None = None) -> tuple[np.ndarray, np.ndarray]:
@@ -191,26 +194,37 @@ def outside_lane(sim, vid: str, lane: str, width: float, lane_widths: dict[str, 
     return lateral + 0.5 * width - 0.5 * lane_widths[lane]
 
 
-def lateral_room(sim, vid: str, width: float, cache: dict) -> tuple[float, float, float]:
+def lateral_room(sim, vid: str, width: float, cache: dict
+                 ) -> tuple[float, float, float, float]:
     """Room (m) between the left / right side of ``vid``'s box (``width`` m) and the edges
-    of its carriageway — the lanes of its edge that admit its vehicle class —, and its
-    heading relative to its lane (rad, + left). (inf, inf, 0) inside a junction, on no
-    lane or turned more than 60° from it. ``cache``: a dict the caller keeps (per lane:
-    the carriageway's extent left and right of the lane's centre)."""
+    of its carriageway — the lanes of its edge that admit its vehicle class —, its
+    heading relative to its lane (rad, + left) and the lane's curvature over the next
+    CURVE_AHEAD_M (1/m, + left; 0 where the lane ends sooner). (inf, inf, 0, 0) inside a
+    junction, on no lane or turned more than 60° from it. ``cache``: a dict the caller
+    keeps (per lane: the carriageway's extent left and right of the lane's centre)."""
     lane = sim.vehicle.getLaneID(vid)
     if not lane or lane.startswith(":"):
-        return np.inf, np.inf, 0.0
+        return np.inf, np.inf, 0.0, 0.0
     pos = sim.vehicle.getLanePosition(vid)
-    rel = np.radians(sim.lane.getAngle(lane, pos) - sim.vehicle.getAngle(vid))
-    rel = float(np.remainder(rel + np.pi, 2 * np.pi) - np.pi)  # SUMO: clockwise degrees
+    here = sim.lane.getAngle(lane, pos)
+    rel = _wrap(np.radians(here - sim.vehicle.getAngle(vid)))  # SUMO: clockwise degrees
     if abs(rel) > np.pi / 3:
-        return np.inf, np.inf, 0.0
+        return np.inf, np.inf, 0.0, 0.0
     key = (lane, sim.vehicle.getVehicleClass(vid))
     if key not in cache:
-        cache[key] = _carriageway(sim, lane, key[1])
-    left, right = cache[key]
+        cache[key] = (*_carriageway(sim, lane, key[1]), sim.lane.getLength(lane))
+    left, right, length = cache[key]
+    curvature = 0.0
+    if pos + CURVE_AHEAD_M < length:
+        ahead = sim.lane.getAngle(lane, pos + CURVE_AHEAD_M)
+        curvature = _wrap(np.radians(here - ahead)) / CURVE_AHEAD_M
     lat = sim.vehicle.getLateralLanePosition(vid)  # + left of the lane's centre
-    return left - lat - 0.5 * width, right + lat - 0.5 * width, rel
+    return left - lat - 0.5 * width, right + lat - 0.5 * width, rel, curvature
+
+
+def _wrap(angle: float) -> float:
+    """An angle (rad) in [−π, π)."""
+    return float(np.remainder(angle + np.pi, 2 * np.pi) - np.pi)
 
 
 def _carriageway(sim, lane: str, vclass: str) -> tuple[float, float]:
