@@ -50,7 +50,7 @@ def make_city(folder: Path, n: int, period: float) -> Path:
         subprocess.run([sys.executable, f"{sumo.SUMO_HOME}/tools/randomTrips.py", "-n", str(net),
                         "-o", str(trips), "-e", "3600", "-p", str(period), "--fringe-factor",
                         "5", "--min-distance", "600", "--seed", "1", "--validate"],
-                       check=True, capture_output=True, env=env)
+                       check=True, capture_output=True, env=env, cwd=folder)  # its routes.rou.xml
     cfg.write_text(f"""<configuration>
   <input><net-file value="{net.name}"/><route-files value="{trips.name}"/></input>
   <time><begin value="0"/><end value="3600"/><step-length value="0.1"/></time>
