@@ -274,15 +274,16 @@ class KigrasController:
     def _release_checks(self) -> None:
         caches = (self._lane_width, self._leads_to)
         for vid, car in list(self.driven.items()):
-            edge = self.sim.vehicle.getRoadID(vid)
+            lane = self.sim.vehicle.getLaneID(vid)
+            edge = lane.rsplit("_", 1)[0]  # getRoadID, internal edges too (":J0_0_0")
             if edge in car.route[car.route_index:]:
                 car.route_index = car.route.index(edge, car.route_index)
-            cause = release_cause(self.sim, vid, edge == car.route[-1], car.width,
+            cause = release_cause(self.sim, vid, lane, edge == car.route[-1], car.width,
                                   car.route_step, self.takeover, caches)
             if cause is not None:
                 self.release(vid, cause)
             elif self.takeover.junctions == "sumo" and conflict_ahead(
-                    self.sim, vid, car.route_step, self._handoff) < handoff_distance(
+                    self.sim, vid, car.route_step, self._handoff, lane) < handoff_distance(
                     float(car.state[3])):
                 self.hand_off(vid)
 

@@ -10,7 +10,7 @@ from kigras_sumo.sumo.world import lane_end, off_network, outside_lane, stuck
 LANE_END_REACH_M = 5.0  # standing this close to the end of a lane off its route: waiting
 
 
-def release_cause(sim, vid: str, arrived: bool, width: float,
+def release_cause(sim, vid: str, lane: str, arrived: bool, width: float,
                   route_step: tuple[str, str] | None, takeover, caches: tuple[dict, dict]
                   ) -> str | None:
     """Why the driven ``vid`` (box ``width`` m) goes back to SUMO now, or None: it left the
@@ -19,9 +19,8 @@ def release_cause(sim, vid: str, arrived: bool, width: float,
     ``route_end``), stood ``stuck_s`` not at a red light (``stuck``: SUMO's junction logic
     takes over), or stood ``lane_end_s`` at the end of a lane that does not lead to the
     route's next edge (``lane_end``: SUMO's lane changing takes over; ``route_step``: the
-    route's current and next edge). ``takeover``: the TakeoverConfig; ``caches``: lane
-    widths and lane → next edges, kept by the caller."""
-    lane = sim.vehicle.getLaneID(vid)
+    route's current and next edge). ``lane``: its lane now (getLaneID); ``takeover``: the
+    TakeoverConfig; ``caches``: lane widths and lane → next edges, kept by the caller."""
     if not lane:
         return "lost_lane" if off_network(sim, vid, takeover.offroad_m) else None
     if outside_lane(sim, vid, lane, width, caches[0]) > takeover.offroad_m:
@@ -31,7 +30,7 @@ def release_cause(sim, vid: str, arrived: bool, width: float,
     if takeover.stuck_s and stuck(sim, vid, takeover.stuck_s):
         return "stuck"
     if takeover.lane_end_s and sim.vehicle.getWaitingTime(vid) >= takeover.lane_end_s \
-            and lane_end(sim, vid, route_step, caches[1]) < LANE_END_REACH_M:
+            and lane_end(sim, vid, route_step, caches[1], lane) < LANE_END_REACH_M:
         return "lane_end"
     return None
 

@@ -30,25 +30,43 @@ def handoff_distance(speed: float) -> float:
     return HANDOFF_M + HANDOFF_S * max(speed, 0.0)
 
 
-def conflict_ahead(sim, vid: str, route_step: tuple[str, str] | None, caches: dict) -> float:
+def conflict_ahead(sim, vid: str, route_step: tuple[str, str] | None, caches: dict,
+                   lane: str | None = None) -> float:
     """Distance (m) from ``vid``'s front bumper to the next place SUMO's rules should
     handle: the end of its lane before a junction link whose internal lanes have foes.
     0 on a junction's internal lane and on a lane that does not lead to the route's next
     edge (``route_step``: the route's current and next edge; :func:`world.lane_end`); inf
     where neither lies ahead on this lane. ``caches``: a dict kept by the caller (links
-    and their foes, lane → next edges)."""
-    lane = sim.vehicle.getLaneID(vid)
+    and their foes, lane → next edges, what ends each lane on each route step);
+    ``lane``: the vehicle's lane if the caller has read it."""
+    lane = sim.vehicle.getLaneID(vid) if lane is None else lane
     if not lane:
         return np.inf
     if lane.startswith(":"):
         return 0.0
-    if np.isfinite(lane_end(sim, vid, route_step, caches.setdefault("leads_to", {}))):
-        return 0.0  # the wrong lane for the route (measured on the freeway: learned cars
-        # stayed in the lanes they came in and stood at the weave's lane ends)
+    ends = caches.setdefault("ends", {})  # (lane, route step) → (what ends it, its length)
+    key = (lane, route_step)
+    if key not in ends:
+        ends[key] = (_lane_end_kind(sim, vid, lane, route_step, caches),
+                     sim.lane.getLength(lane))
+    kind, length = ends[key]
+    if kind == "wrong_lane":  # measured on the freeway: learned cars stayed in the lanes
+        return 0.0  # they came in and stood at the weave's lane ends
+    if kind == "conflict":
+        return max(length - sim.vehicle.getLanePosition(vid), 0.0)
+    return np.inf
+
+
+def _lane_end_kind(sim, vid: str, lane: str, route_step: tuple[str, str] | None,
+                   caches: dict) -> str | None:
+    """What ends ``lane`` for ``vid`` on ``route_step``: "wrong_lane" (it does not lead to
+    the route's next edge), "conflict" (a junction link with foes), or None."""
+    if np.isfinite(lane_end(sim, vid, route_step, caches.setdefault("leads_to", {}), lane)):
+        return "wrong_lane"
     links = sim.vehicle.getNextLinks(vid)
     if links and links[0][4] and _has_foes(sim, links[0][4], caches):
-        return max(sim.lane.getLength(lane) - sim.vehicle.getLanePosition(vid), 0.0)
-    return np.inf
+        return "conflict"
+    return None
 
 
 def route_step_of(sim, vid: str) -> tuple[str, str] | None:

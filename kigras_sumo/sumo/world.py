@@ -145,16 +145,17 @@ def _stop_line(tls: list, v: float, decel: float) -> float:
     return np.inf
 
 
-def lane_end(sim, vid: str, step: tuple[str, str] | None, cache: dict[str, set[str]]
-             ) -> float:
+def lane_end(sim, vid: str, step: tuple[str, str] | None, cache: dict[str, set[str]],
+             lane: str | None = None) -> float:
     """Distance (m) from ``vid``'s front bumper to the end of its lane where that lane, of
     the route's current edge ``step[0]``, does not lead to its next edge ``step[1]`` (an
     exit-only lane, a lane that ends); inf where it does, on a junction's internal lane,
     off the route's current edge, on the route's last edge (``step`` None).
     SUMO's own drivers wait there for a gap to change lanes; a learned one that reached
     it at speed had to swerve (measured on the freeway, whose acceleration lane leads
-    only to the off-ramp). ``cache``: lane → the edges it leads to, kept by the caller."""
-    lane = sim.vehicle.getLaneID(vid)
+    only to the off-ramp). ``cache``: lane → the edges it leads to, kept by the caller;
+    ``lane``: the vehicle's lane if the caller has read it."""
+    lane = sim.vehicle.getLaneID(vid) if lane is None else lane
     if step is None or not lane or lane.rsplit("_", 1)[0] != step[0]:
         return np.inf
     if lane not in cache:
