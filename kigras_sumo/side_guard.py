@@ -21,13 +21,13 @@ Measured on the freeway (2026-12-13, 5 min, ``tools/trace_releases.py freeway``)
 across), 58 of them rear-ends on a lane. These boxes mask straight on too: a car already
 angled across the lane line is steered back.
 
-And looking ahead (:func:`_cut_behind`): a lane change must not put the target behind a
-slower box of the next lane closer than it could follow — braking harder than B_SAFE,
-or within MIN_GAP_M + half a second of its speed. Measured on the freeway (fifth
-session, 5 min, seed 0, the relative geometry of each collision over its last 3 s): 13
-of the 26 collisions a learned car caused began 3–6 m beside the car it hit, 0–25 m
-ahead of it and 2–8 m/s slower — a lane change into the slower lane, the safe-speed rule
-seeing that car only once the corridor reached it.
+And looking ahead (:func:`_gap_acceptance` both ways): a lane change must not put the
+target behind a slower box of the next lane closer than it could follow — braking harder
+than B_SAFE, or within MIN_GAP_M + half a second of its speed. Measured on the freeway
+(fifth session, 5 min, seed 0, each collision's geometry over its last 3 s): of the 27
+collisions a learned car caused, 22 began with the other car 2.5–7.5 m beside it —
+lane changes —, 14 of them with that car ahead and slower: the safe-speed rule saw it
+only once the corridor reached it.
 """
 
 from __future__ import annotations
@@ -88,28 +88,6 @@ def _rear(centre: torch.Tensor, heading: torch.Tensor, ego_width: torch.Tensor,
     return (centre[..., 0] < 0.0) & (torch.cos(heading) > math.cos(math.radians(45.0))) & beside
 
 
-def _cut_in(points: torch.Tensor, heads: torch.Tensor, speed: np.ndarray,
-            ego_size: tuple[torch.Tensor, torch.Tensor], others: tuple[torch.Tensor, ...],
-            margin_m: float) -> torch.Tensor:
-    """(B, J, N) bool: yaw rates whose arc (centres ``points`` (B, J, K, 2), headings
-    ``heads`` (B, J, K)) puts the target in front of another box (centre, velocity
-    (B, N, 2), length, width (B, N), at constant velocity) so close that it would have to
-    brake harder than B_SAFE, or closer than MIN_GAP_M — MOBIL's safety criterion."""
-    centre, vel, length, width = others
-    e_len, e_wid = ego_size  # (B,)
-    t = torch.arange(1, points.shape[2] + 1, dtype=torch.float32) * DT_MODEL
-    o = centre[:, :, None] + vel[:, :, None] * t[:, None]  # (B, N, K, 2)
-    dy = points[:, :, None, :, 1] - o[:, None, :, :, 1]  # (B, J, N, K)
-    side = (0.5 * (e_wid[:, None] + width) + margin_m)[:, None, :, None]
-    gap = (points[:, :, None, :, 0] - 0.5 * e_len[:, None, None, None]
-           - o[:, None, :, :, 0] - 0.5 * length[:, None, :, None])
-    passed = gap < -(e_len[:, None] + length)[:, None, :, None]
-    v = torch.as_tensor(speed, dtype=torch.float32)[:, None, None, None]
-    dv = (vel[:, None, :, None, 0] - v * torch.cos(heads)[:, :, None]).clamp_min(0.0)
-    need = dv * dv / (2.0 * (gap - MIN_GAP_M).clamp_min(0.1))
-    return ((dy.abs() < side) & ~passed & ((gap < MIN_GAP_M) | (need > B_SAFE))).any(-1)
-
-
 def _ahead_beside(centre: torch.Tensor, heading: torch.Tensor, ego_width: torch.Tensor,
                   width: torch.Tensor) -> torch.Tensor:
     """(B, N) bool: boxes ahead of the target beside it (another lane, the same way) —
@@ -118,32 +96,44 @@ def _ahead_beside(centre: torch.Tensor, heading: torch.Tensor, ego_width: torch.
     return (centre[..., 0] > 0.0) & (torch.cos(heading) > math.cos(math.radians(45.0))) & beside
 
 
-def _cut_behind(points: torch.Tensor, heads: torch.Tensor, speed: np.ndarray,
-                ego_size: tuple[torch.Tensor, torch.Tensor], others: tuple[torch.Tensor, ...],
-                margin_m: float) -> torch.Tensor:
-    """(B, J, N) bool: yaw rates whose arc (as in :func:`_cut_in`) puts the target behind
-    another box (at constant velocity) closer than MIN_GAP_M + DT_MODEL · its speed, or so
-    close that it would have to brake harder than B_SAFE to stay behind it."""
-    centre, vel, length, width = others
+def _gap_acceptance(points: torch.Tensor, heads: torch.Tensor, speed: np.ndarray,
+                    ego_size: tuple[torch.Tensor, torch.Tensor], others: tuple[torch.Tensor, ...],
+                    ahead: torch.Tensor, behind: torch.Tensor, margin_m: float) -> torch.Tensor:
+    """(B, J) bool: yaw rates whose arc (centres ``points`` (B, J, K, 2), headings ``heads``
+    (B, J, K)) puts the target, within a box's width, in front of one coming from behind
+    (``behind`` (B, N)) so close that it would have to brake harder than B_SAFE, or
+    closer than MIN_GAP_M (MOBIL's safety criterion); or behind one ahead (``ahead``)
+    closer than MIN_GAP_M + DT_MODEL · its speed, or so close that the target would have
+    to brake harder than B_SAFE. Others: (centre, velocity (B, N, 2), length, width
+    (B, N)) at constant velocity. Only the boxes beside are computed with."""
+    pick = (ahead | behind).float().argsort(dim=1, descending=True, stable=True)
+    n = max(int((ahead | behind).sum(1).max()), 1)
+    pick = pick[:, :n]  # (B, n) the boxes beside first
+    take = lambda x: torch.gather(x, 1, pick if x.dim() == 2 else  # noqa: E731
+                                  pick[..., None].expand(-1, -1, x.shape[-1]))
+    centre, vel, length, width = (take(x) for x in others)
+    sign = take(ahead.float()) - take(behind.float())  # +1 ahead, −1 behind, 0 neither
     e_len, e_wid = ego_size  # (B,)
     t = torch.arange(1, points.shape[2] + 1, dtype=torch.float32) * DT_MODEL
-    o = centre[:, :, None] + vel[:, :, None] * t[:, None]  # (B, N, K, 2)
-    dy = points[:, :, None, :, 1] - o[:, None, :, :, 1]  # (B, J, N, K)
+    o = centre[:, :, None] + vel[:, :, None] * t[:, None]  # (B, n, K, 2)
+    dy = points[:, :, None, :, 1] - o[:, None, :, :, 1]  # (B, J, n, K)
     side = (0.5 * (e_wid[:, None] + width) + margin_m)[:, None, :, None]
-    gap = (o[:, None, :, :, 0] - 0.5 * length[:, None, :, None]
-           - points[:, :, None, :, 0] - 0.5 * e_len[:, None, None, None])
-    passed = gap < -(e_len[:, None] + length)[:, None, :, None]  # it is behind us by then
+    s = sign[:, None, :, None]
+    gap = (s * (o[:, None, :, :, 0] - points[:, :, None, :, 0])
+           - 0.5 * (length[:, None, :, None] + e_len[:, None, None, None]))
+    passed = gap < -(e_len[:, None] + length)[:, None, :, None]  # gone past by then
     v = torch.as_tensor(speed, dtype=torch.float32)[:, None, None, None]
-    dv = (v * torch.cos(heads)[:, :, None] - vel[:, None, :, None, 0]).clamp_min(0.0)
+    dv = (s * (v * torch.cos(heads)[:, :, None] - vel[:, None, :, None, 0])).clamp_min(0.0)
     need = dv * dv / (2.0 * (gap - MIN_GAP_M).clamp_min(0.1))
-    close = gap < MIN_GAP_M + DT_MODEL * v
-    return ((dy.abs() < side) & ~passed & (close | (need > B_SAFE))).any(-1)
+    close = gap < MIN_GAP_M + (s > 0) * DT_MODEL * v
+    hit = (dy.abs() < side) & ~passed & (close | (need > B_SAFE)) & (s != 0)
+    return hit.any(-1).any(-1)
 
 
 def steering_conflicts(ts: TokenSet, yaw_rates: np.ndarray, margin_m: float) -> torch.Tensor:
     """(B, J) bool: the yaw rates that would bring the target into another box within
     CHECK_S, or cut in front of one coming from behind beside it, or behind one ahead
-    beside it, within FOLLOWER_S (:func:`_cut_in`, :func:`_cut_behind`). A box ahead that
+    beside it, within FOLLOWER_S (:func:`_gap_acceptance`). A box ahead that
     going straight meets too masks nothing (braking's business); the gap acceptance of
     the ones beside masks straight on too, so that a car already angled across the lane
     line steers back."""
@@ -175,10 +165,10 @@ def steering_conflicts(ts: TokenSet, yaw_rates: np.ndarray, margin_m: float) -> 
         o = other[:, :, step].reshape(ego.shape[0], -1, 2)  # (B, 3N, 2)
         d2 = (e * e).sum(-1)[..., None] + (o * o).sum(-1)[:, None] - 2.0 * e @ o.transpose(1, 2)
         hit |= (d2 < (reach * reach)[:, None]).reshape(e.shape[0], -1, 3, n, 3).any(4).any(2)
-    ego_size, others = (length[:, 0], width[:, 0]), (c, vel, pick(length), w_o)
-    gap_kept = (_cut_in(points, heads, speed, ego_size, others, margin_m) & rear[:, None]
-                | _cut_behind(points, heads, speed, ego_size, others, margin_m) & front[:, None])
-    valid = torch.gather(torch.as_tensor(ts.agent_mask[:, 1:]), 1, near)[:, None, :]
-    hit, gap_kept = hit & valid, gap_kept & valid
+    valid = torch.gather(torch.as_tensor(ts.agent_mask[:, 1:]), 1, near)  # (B, N)
+    gap_kept = _gap_acceptance(points, heads, speed, (length[:, 0], width[:, 0]),
+                               (c, vel, pick(length), w_o), front & valid, rear & valid,
+                               margin_m)
+    hit &= valid[:, None, :]
     straight = hit[:, [int(np.abs(yaw_rates).argmin())]] & ~rear[:, None]  # ahead, in the
-    return ((hit & ~straight) | gap_kept).any(-1)  # way of going straight: braking's business
+    return (hit & ~straight).any(-1) | gap_kept  # way of going straight: braking's business
