@@ -6,7 +6,10 @@
 Runs the scenario like ``kigras-sumo run`` (libsumo, collision checks, no outputs) and
 records every SUMO collision with a selected car (type, collider and victim, L = driven by
 the model, H = handed to SUMO for a junction, S = SUMO's own, speeds, the learned car's
-state) and every release that is not
+state, and ``before``: where the victim was in the collider's frame 3, 2, 1 and 0.5 s
+earlier — ahead and beside (m, front bumpers), both speeds, the victim's heading to the
+collider's; a lane change begins metres beside, a rear-end straight ahead) and every
+release that is not
 ``route_end`` — time, cause, the car's CTRA state and
 last action, the lane and edge SUMO put it on, its route — and, at the end, every driven
 car still standing: its lane, next signal, SUMO leader and waiting time. This is how the
@@ -19,13 +22,14 @@ from __future__ import annotations
 import argparse
 import math
 import sys
-from collections import Counter
+from collections import Counter, deque
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from bench_kinematics import emit, machine  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1]
+BEFORE_S = (3.0, 2.0, 1.0, 0.5)  # a collision's approach: seconds before it
 
 
 def _state(sim, ctl, vid: str) -> dict:
@@ -37,13 +41,40 @@ def _state(sim, ctl, vid: str) -> dict:
             "lane": sim.vehicle.getLaneID(vid), "road": sim.vehicle.getRoadID(vid)}
 
 
-def _collision(sim, ctl, c) -> dict:
-    """One SUMO collision involving a driven car: who hit whom, where, how fast."""
+def _collision(sim, ctl, c, past: deque) -> dict:
+    """One SUMO collision involving a driven car: who hit whom, where, how fast, and how
+    they came there (``past``: snapshots of every vehicle, one per step, newest last)."""
     return {"t": sim.simulation.getTime(), "type": c.type, "lane": c.lane,
             "pos": round(c.pos, 1), "collider": c.collider, "victim": c.victim,
             "collider_is": _who(ctl, c.collider), "victim_is": _who(ctl, c.victim),
             "collider_speed": round(c.colliderSpeed, 2), "victim_speed": round(c.victimSpeed, 2),
-            "driven": [_state(sim, ctl, v) for v in (c.collider, c.victim) if v in ctl.driven]}
+            "driven": [_state(sim, ctl, v) for v in (c.collider, c.victim) if v in ctl.driven],
+            "before": _approach(past, c.collider, c.victim, sim.simulation.getDeltaT())}
+
+
+def _snapshot(sim) -> dict[str, tuple[float, float, float, float]]:
+    """Every vehicle's front bumper (x, y) m, heading (rad, CCW from +x) and speed m/s."""
+    out = {}
+    for v in sim.vehicle.getIDList():
+        x, y = sim.vehicle.getPosition(v)
+        out[v] = (x, y, math.radians(90.0 - sim.vehicle.getAngle(v)), sim.vehicle.getSpeed(v))
+    return out
+
+
+def _approach(past: deque, collider: str, victim: str, dt: float) -> list[dict]:
+    """The victim in the collider's frame BEFORE_S seconds before the collision."""
+    rows = []
+    for back in BEFORE_S:
+        k = round(back / dt) + 1
+        if k > len(past) or collider not in past[-k] or victim not in past[-k]:
+            continue
+        (xa, ya, ha, va), (xb, yb, hb, vb) = past[-k][collider], past[-k][victim]
+        dx, dy = xb - xa, yb - ya
+        rows.append({"dt": -back, "ahead_m": round(math.cos(ha) * dx + math.sin(ha) * dy, 1),
+                     "beside_m": round(-math.sin(ha) * dx + math.cos(ha) * dy, 1),
+                     "speeds": [round(va, 1), round(vb, 1)],
+                     "heading_deg": round(math.degrees(math.remainder(hb - ha, 2 * math.pi)))})
+    return rows
 
 
 def _who(ctl, vid: str) -> str:
@@ -79,14 +110,16 @@ def trace(scenario: str, end: float, guard: bool, seed: int, takeover: float,
 
     ctl.release = logged
     collisions, seen = [], set()
+    past = deque(maxlen=round(max(BEFORE_S) / sim.simulation.getDeltaT()) + 1)
     try:
         while sim.simulation.getTime() < end - 1e-9:
             sim.simulationStep()
+            past.append(_snapshot(sim))
             now = {}
             for c in sim.simulation.getCollisions():
                 now[frozenset((c.collider, c.victim))] = c
             mine = set(ctl.driven) | set(ctl.paused)  # paused: SUMO drives it for a junction
-            collisions += [_collision(sim, ctl, c) for pair, c in now.items()
+            collisions += [_collision(sim, ctl, c, past) for pair, c in now.items()
                            if pair not in seen and (c.collider in mine or c.victim in mine)]
             seen = set(now)
         standing = [{**_state(sim, ctl, v), "waiting_s": sim.vehicle.getWaitingTime(v),
