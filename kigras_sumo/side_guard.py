@@ -141,11 +141,6 @@ def steering_conflicts(ts: TokenSet, yaw_rates: np.ndarray, margin_m: float) -> 
                                       for a in box_shapes(ts))
     speed = np.maximum(ts.agent_velocity[:, 0, 0].astype(np.float64), 0.0)
     points, heads = arc_checkpoints(speed, np.zeros(len(speed)), yaw_rates, FOLLOWER_S)
-    k = round(CHECK_S / DT_MODEL)
-    first = heads[:, :, :k]  # the CHECK_S part of the arc
-    ego = _circles(points[:, :, :k], first, length[:, :1, None].expand(first.shape),
-                   width[:, :1, None].expand(first.shape))  # (B, J, k, 3, 2)
-    t = torch.arange(1, k + 1, dtype=torch.float32) * DT_MODEL  # (k,)
     near = _near_boxes(ts, centre, speed)  # (B, N) indices of the boxes within reach
     pick = lambda x: torch.gather(x[:, 1:], 1, near)  # noqa: E731 - (B, Ka) → (B, N)
     vel = torch.as_tensor(ts.agent_velocity[:, 1:], dtype=torch.float32)
@@ -153,22 +148,57 @@ def steering_conflicts(ts: TokenSet, yaw_rates: np.ndarray, margin_m: float) -> 
     c = torch.gather(centre[:, 1:], 1, near[..., None].expand(-1, -1, 2))
     rear = _rear(c, pick(heading), width[:, :1], pick(width))  # (B, N)
     front = _ahead_beside(c, pick(heading), width[:, :1], pick(width))  # (B, N)
-    moved = c[:, :, None] + vel[:, :, None] * t[None, None, :, None]  # (B, N, k, 2)
-    n = moved.shape[1]
     w_o = pick(width)
-    other = _circles(moved, pick(heading)[..., None].expand(-1, n, k),
-                     pick(length)[..., None].expand(-1, n, k), w_o[..., None].expand(-1, n, k))
-    hit = torch.zeros(ego.shape[0], ego.shape[1], n, dtype=torch.bool)
-    reach = (0.5 * (width[:, :1] + w_o) + margin_m).repeat_interleave(3, 1)  # (B, 3N)
-    for step in range(k):  # squared distances |e|² + |o|² − 2 e·o as one batched product
-        e = ego[:, :, step].reshape(ego.shape[0], -1, 2)  # (B, 3J, 2)
-        o = other[:, :, step].reshape(ego.shape[0], -1, 2)  # (B, 3N, 2)
-        d2 = (e * e).sum(-1)[..., None] + (o * o).sum(-1)[:, None] - 2.0 * e @ o.transpose(1, 2)
-        hit |= (d2 < (reach * reach)[:, None]).reshape(e.shape[0], -1, 3, n, 3).any(4).any(2)
     valid = torch.gather(torch.as_tensor(ts.agent_mask[:, 1:]), 1, near)  # (B, N)
     gap_kept = _gap_acceptance(points, heads, speed, (length[:, 0], width[:, 0]),
                                (c, vel, pick(length), w_o), front & valid, rear & valid,
                                margin_m)
-    hit &= valid[:, None, :]
-    straight = hit[:, [int(np.abs(yaw_rates).argmin())]] & ~rear[:, None]  # ahead, in the
-    return (hit & ~straight).any(-1) | gap_kept  # way of going straight: braking's business
+    met = _meetings(points, heads, speed, (length[:, 0], width[:, 0]),
+                    (c, vel, pick(heading), pick(length), w_o), valid, rear,
+                    int(np.abs(yaw_rates).argmin()), margin_m)
+    return met | gap_kept
+
+
+def _meetings(points: torch.Tensor, heads: torch.Tensor, speed: np.ndarray,
+              ego_size: tuple[torch.Tensor, torch.Tensor], others: tuple[torch.Tensor, ...],
+              valid: torch.Tensor, rear: torch.Tensor, straight: int, margin_m: float
+              ) -> torch.Tensor:
+    """(B, J) bool: yaw rates whose arc (``points`` (B, J, K, 2), ``heads`` (B, J, K),
+    the first CHECK_S of it) brings a circle of the target within ``margin_m`` of a
+    circle of another box (centre, velocity (B, N, 2), heading, length, width (B, N), at
+    constant velocity) — unless going straight (yaw rate index ``straight``) meets it too
+    and it is not coming from behind beside (``rear``): braking's business. Only the
+    boxes that could be met within CHECK_S at all are computed with."""
+    centre, vel, heading, length, width = others
+    e_len, e_wid = ego_size
+    v = torch.as_tensor(speed, dtype=torch.float32)[:, None]
+    off = lambda ln, wd: (0.5 * (ln - wd)).clamp_min(0.0)  # noqa: E731 - circle offset
+    could = centre.norm(dim=-1) <= ((v + vel.norm(dim=-1)) * CHECK_S + off(length, width)
+                                    + off(e_len, e_wid)[:, None] + 0.5 * (width + e_wid[:, None])
+                                    + margin_m + 0.01)
+    could &= valid
+    n = max(int(could.sum(1).max()), 1)
+    pick = could.float().argsort(dim=1, descending=True, stable=True)[:, :n]  # (B, n)
+    take = lambda x: torch.gather(x, 1, pick if x.dim() == 2 else  # noqa: E731
+                                  pick[..., None].expand(-1, -1, x.shape[-1]))
+    centre, vel, heading, length, width = (take(x) for x in (centre, vel, heading, length,
+                                                               width))
+    could, rear = take(could.float()) > 0, take(rear.float()) > 0
+    k = round(CHECK_S / DT_MODEL)
+    first = heads[:, :, :k]
+    ego = _circles(points[:, :, :k], first, e_len[:, None, None].expand(first.shape),
+                   e_wid[:, None, None].expand(first.shape))  # (B, J, k, 3, 2)
+    t = torch.arange(1, k + 1, dtype=torch.float32) * DT_MODEL  # (k,)
+    moved = centre[:, :, None] + vel[:, :, None] * t[None, None, :, None]  # (B, n, k, 2)
+    other = _circles(moved, heading[..., None].expand(-1, n, k),
+                     length[..., None].expand(-1, n, k), width[..., None].expand(-1, n, k))
+    hit = torch.zeros(ego.shape[0], ego.shape[1], n, dtype=torch.bool)
+    reach = (0.5 * (e_wid[:, None] + width) + margin_m).repeat_interleave(3, 1)  # (B, 3n)
+    for step in range(k):  # squared distances |e|² + |o|² − 2 e·o as one batched product
+        e = ego[:, :, step].reshape(ego.shape[0], -1, 2)  # (B, 3J, 2)
+        o = other[:, :, step].reshape(ego.shape[0], -1, 2)  # (B, 3n, 2)
+        d2 = (e * e).sum(-1)[..., None] + (o * o).sum(-1)[:, None] - 2.0 * e @ o.transpose(1, 2)
+        hit |= (d2 < (reach * reach)[:, None]).reshape(e.shape[0], -1, 3, n, 3).any(4).any(2)
+    hit &= could[:, None, :]
+    ahead = hit[:, [straight]] & ~rear[:, None]  # in the way of going straight: braking's
+    return (hit & ~ahead).any(-1)

@@ -1,0 +1,53 @@
+"""The markdown table of docs/benchmarks.md from ``kigras-sumo run`` summaries.
+
+    python tools/summary_table.py out/run_a/summary.json docs/runs_gap/*.json
+
+One row per summary, named by its folder (``…/NAME/summary.json``) or its file stem.
+"""
+
+from __future__ import annotations
+
+import json
+import sys
+from pathlib import Path
+
+HEADER = ("| run | driven | handoffs | model share of distance | collisions with driven (SUMO) / "
+          "1,000 driven km | collisions while SUMO drove a selected car | box overlaps | route "
+          "completion | stuck | lane_end | teleports | driven mean speed (m/s) | trips: time "
+          "loss driven / SUMO (s) | real-time factor |\n" + "|---" * 14 + "|")
+
+
+def row(path: Path) -> str:
+    """One table row of the summary at ``path``."""
+    d = json.loads(path.read_text())
+    name = path.parent.name if path.name == "summary.json" else path.stem
+    rel, comp, trips = d["releases"], d["route_completion"], d["trips"]
+    done = f"{comp * 100:.1f} %" if comp < 0.9995 else "100 %"  # never rounded up to 100
+    cells = [name, d["vehicles_driven"], d["junction_handoffs"],
+             f"{d['model_distance_share'] * 100:.0f} %",
+             f"{d['collisions_driven']} / {d['collisions_driven_per_1000_km']:.0f}",
+             d["collisions_handed"], d["overlaps_driven"],
+             f"{done} ({rel.get('route_end', 0)} of {d['releases_finished']})",
+             rel.get("stuck", 0), rel.get("lane_end", 0), d["teleports"],
+             f"{d['driven_mean_speed_mps']:.1f}",
+             f"{trips['driven']['mean_time_loss_s']:.0f} / {trips['sumo']['mean_time_loss_s']:.0f}",
+             f"{d['real_time_factor']:.1f}"]
+    return "| " + " | ".join(str(c) for c in cells) + " |"
+
+
+def main(argv: list[str]) -> int:
+    if not argv:
+        print(__doc__.strip(), file=sys.stderr)
+        return 2
+    print(HEADER)
+    for arg in argv:
+        try:
+            print(row(Path(arg)))
+        except (OSError, KeyError, ValueError) as err:
+            print(f"{arg}: not a run summary ({err})", file=sys.stderr)
+            return 1
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))
