@@ -33,6 +33,7 @@ only once the corridor reached it.
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 
 import numpy as np
 import torch
@@ -96,6 +97,19 @@ def _ahead_beside(centre: torch.Tensor, heading: torch.Tensor, ego_width: torch.
     return (centre[..., 0] > 0.0) & (torch.cos(heading) > math.cos(math.radians(45.0))) & beside
 
 
+def _compact(keep: torch.Tensor) -> Callable[[torch.Tensor], torch.Tensor]:
+    """A gather of the columns of ``keep`` (B, N) bool that are True, first, into as many
+    columns n as the row with the most (≥ 1; the rest of a row: padding, its ``keep``
+    False): applied to (B, N) or (B, N, C) tensors, gives (B, n) or (B, n, C)."""
+    n = max(int(keep.sum(1).max()), 1)
+    pick = keep.float().argsort(dim=1, descending=True, stable=True)[:, :n]
+
+    def take(x: torch.Tensor) -> torch.Tensor:
+        index = pick if x.dim() == 2 else pick[..., None].expand(-1, -1, x.shape[-1])
+        return torch.gather(x, 1, index)
+    return take
+
+
 def _gap_acceptance(points: torch.Tensor, heads: torch.Tensor, speed: np.ndarray,
                     ego_size: tuple[torch.Tensor, torch.Tensor], others: tuple[torch.Tensor, ...],
                     ahead: torch.Tensor, behind: torch.Tensor, margin_m: float) -> torch.Tensor:
@@ -106,11 +120,7 @@ def _gap_acceptance(points: torch.Tensor, heads: torch.Tensor, speed: np.ndarray
     closer than MIN_GAP_M + DT_MODEL · its speed, or so close that the target would have
     to brake harder than B_SAFE. Others: (centre, velocity (B, N, 2), length, width
     (B, N)) at constant velocity. Only the boxes beside are computed with."""
-    pick = (ahead | behind).float().argsort(dim=1, descending=True, stable=True)
-    n = max(int((ahead | behind).sum(1).max()), 1)
-    pick = pick[:, :n]  # (B, n) the boxes beside first
-    take = lambda x: torch.gather(x, 1, pick if x.dim() == 2 else  # noqa: E731
-                                  pick[..., None].expand(-1, -1, x.shape[-1]))
+    take = _compact(ahead | behind)  # the boxes beside only
     centre, vel, length, width = (take(x) for x in others)
     sign = take(ahead.float()) - take(behind.float())  # +1 ahead, −1 behind, 0 neither
     e_len, e_wid = ego_size  # (B,)
@@ -177,12 +187,10 @@ def _meetings(points: torch.Tensor, heads: torch.Tensor, speed: np.ndarray,
                                     + off(e_len, e_wid)[:, None] + 0.5 * (width + e_wid[:, None])
                                     + margin_m + 0.01)
     could &= valid
-    n = max(int(could.sum(1).max()), 1)
-    pick = could.float().argsort(dim=1, descending=True, stable=True)[:, :n]  # (B, n)
-    take = lambda x: torch.gather(x, 1, pick if x.dim() == 2 else  # noqa: E731
-                                  pick[..., None].expand(-1, -1, x.shape[-1]))
+    take = _compact(could)
     centre, vel, heading, length, width = (take(x) for x in (centre, vel, heading, length,
                                                                width))
+    n = centre.shape[1]
     could, rear = take(could.float()) > 0, take(rear.float()) > 0
     k = round(CHECK_S / DT_MODEL)
     first = heads[:, :, :k]
