@@ -7,7 +7,7 @@ Runs the scenario like ``kigras-sumo run`` (libsumo, collision checks, no output
 records every SUMO collision with a selected car (type, collider and victim, L = driven by
 the model, H = handed to SUMO for a junction, S = SUMO's own, speeds, the learned car's
 state, and ``before``: where the victim was in the collider's frame 3, 2, 1 and 0.5 s
-earlier — ahead and beside (m, front bumpers), both speeds, the victim's heading to the
+earlier — ahead and beside (m, box centres), both speeds, the victim's heading to the
 collider's; a lane change begins metres beside, a rear-end straight ahead) and every
 release that is not
 ``route_end`` — time, cause, the car's CTRA state and
@@ -24,6 +24,8 @@ import math
 import sys
 from collections import Counter, deque
 from pathlib import Path
+
+import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from bench_kinematics import emit, machine  # noqa: E402
@@ -52,28 +54,31 @@ def _collision(sim, ctl, c, past: deque) -> dict:
             "before": _approach(past, c.collider, c.victim, sim.simulation.getDeltaT())}
 
 
-def _snapshot(sim) -> dict[str, tuple[float, float, float, float]]:
-    """Every vehicle's front bumper (x, y) m, heading (rad, CCW from +x) and speed m/s."""
-    out = {}
-    for v in sim.vehicle.getIDList():
-        x, y = sim.vehicle.getPosition(v)
-        out[v] = (x, y, math.radians(90.0 - sim.vehicle.getAngle(v)), sim.vehicle.getSpeed(v))
-    return out
+def _snapshot(sim, static: dict) -> dict[str, tuple[float, float, float, float]]:
+    """Every vehicle's and person's box centre (x, y) m, heading (rad) and speed (m/s),
+    by id (:func:`world.read_agents`; ``static``: its size cache, kept by the caller)."""
+    from kigras_sumo.sumo.world import read_agents
+
+    live = read_agents(sim, static)
+    w = live.world
+    rows = np.column_stack([w.xy, w.yaw, w.speed]).tolist()
+    return dict(zip(live.ids.tolist(), map(tuple, rows), strict=True))
 
 
 def _approach(past: deque, collider: str, victim: str, dt: float) -> list[dict]:
     """The victim in the collider's frame BEFORE_S seconds before the collision."""
+    from kigras_sumo.geometry import to_local_frame, wrap_angle
+
     rows = []
     for back in BEFORE_S:
         k = round(back / dt) + 1
         if k > len(past) or collider not in past[-k] or victim not in past[-k]:
             continue
         (xa, ya, ha, va), (xb, yb, hb, vb) = past[-k][collider], past[-k][victim]
-        dx, dy = xb - xa, yb - ya
-        rows.append({"dt": -back, "ahead_m": round(math.cos(ha) * dx + math.sin(ha) * dy, 1),
-                     "beside_m": round(-math.sin(ha) * dx + math.cos(ha) * dy, 1),
-                     "speeds": [round(va, 1), round(vb, 1)],
-                     "heading_deg": round(math.degrees(math.remainder(hb - ha, 2 * math.pi)))})
+        ahead, beside = to_local_frame(np.array([xb, yb]), np.array([xa, ya]), ha)
+        rows.append({"dt": -back, "ahead_m": round(float(ahead), 1),
+                     "beside_m": round(float(beside), 1), "speeds": [round(va, 1), round(vb, 1)],
+                     "heading_deg": round(math.degrees(float(wrap_angle(hb - ha))))})
     return rows
 
 
@@ -111,10 +116,11 @@ def trace(scenario: str, end: float, guard: bool, seed: int, takeover: float,
     ctl.release = logged
     collisions, seen = [], set()
     past = deque(maxlen=round(max(BEFORE_S) / sim.simulation.getDeltaT()) + 1)
+    sizes: dict = {}  # read_agents' size cache
     try:
         while sim.simulation.getTime() < end - 1e-9:
             sim.simulationStep()
-            past.append(_snapshot(sim))
+            past.append(_snapshot(sim, sizes))
             now = {}
             for c in sim.simulation.getCollisions():
                 now[frozenset((c.collider, c.victim))] = c

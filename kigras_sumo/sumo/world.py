@@ -14,7 +14,7 @@ from types import ModuleType
 import numpy as np
 
 from kigras_sumo.data.sumo_network import SumoNetwork, lane_signals
-from kigras_sumo.geometry import front_to_centre, sumo_angle_to_yaw
+from kigras_sumo.geometry import front_to_centre, sumo_angle_to_yaw, wrap_angle
 from kigras_sumo.sumo.right_of_way import (
     STOP_STATES,
     YELLOW_STATES,
@@ -208,7 +208,7 @@ def lateral_room(sim, vid: str, width: float, cache: dict
         return np.inf, np.inf, 0.0, 0.0
     pos = sim.vehicle.getLanePosition(vid)
     here = sim.lane.getAngle(lane, pos)
-    rel = _wrap(np.radians(here - sim.vehicle.getAngle(vid)))  # SUMO: clockwise degrees
+    rel = float(wrap_angle(np.radians(here - sim.vehicle.getAngle(vid))))  # SUMO: clockwise
     if abs(rel) > np.pi / 3:
         return np.inf, np.inf, 0.0, 0.0
     key = (lane, sim.vehicle.getVehicleClass(vid))
@@ -218,14 +218,9 @@ def lateral_room(sim, vid: str, width: float, cache: dict
     curvature = 0.0
     if pos + CURVE_AHEAD_M < length:
         ahead = sim.lane.getAngle(lane, pos + CURVE_AHEAD_M)
-        curvature = _wrap(np.radians(here - ahead)) / CURVE_AHEAD_M
+        curvature = float(wrap_angle(np.radians(here - ahead))) / CURVE_AHEAD_M
     lat = sim.vehicle.getLateralLanePosition(vid)  # + left of the lane's centre
     return left - lat - 0.5 * width, right + lat - 0.5 * width, rel, curvature
-
-
-def _wrap(angle: float) -> float:
-    """An angle (rad) in [−π, π)."""
-    return float(np.remainder(angle + np.pi, 2 * np.pi) - np.pi)
 
 
 def _carriageway(sim, lane: str, vclass: str) -> tuple[float, float]:
