@@ -201,3 +201,21 @@ def test_the_demo_runs_the_shipped_model_with_the_guard(tmp_path, capsys):
     summary = json.loads((tmp_path / "summary.json").read_text())
     assert summary["guard"] is not None and summary["simulated_s"] >= 19.9
     assert "guard: intervened in" in capsys.readouterr().out
+
+
+def test_the_vehicles_present_at_attach_are_selected_in_sumos_order():
+    """Selection draws in a set's order made same-seed runs differ between processes
+    (Python hashes strings with a per-process seed)."""
+    from sumo_helpers import sumo_on
+
+    with sumo_on("freeway") as (sim, controllers):
+        sim.route.add("r", ["AB", "BC", "CD"])
+        for k in range(12):
+            sim.vehicle.add(f"car{k * 7919 % 1000}", "r", departPos=str(10.0 * k),
+                            departLane=str(k % 5), departSpeed="10")
+        sim.simulationStep()
+        ctl = attach(sim, _model(), fraction=0.5, seed=3)
+        controllers.append(ctl)
+        sim.simulationStep()
+        order = [v for v in sim.vehicle.getIDList() if v in ctl.history]
+        assert 0 < len(order) < 12 and list(ctl.history) == order

@@ -137,8 +137,11 @@ class KigrasController:
         """Decide for every vehicle that departed (all present ones on the first call)
         whether it is to be driven; returns the ids present now."""
         sim = self.sim
-        present = set(sim.vehicle.getIDList())
-        new = present if not self._seen_all else sim.simulation.getDepartedIDList()
+        ids = sim.vehicle.getIDList()
+        present = set(ids)
+        # SUMO's order, never a set's: the seeded selection draws and the takeover order
+        # must not depend on Python's per-process string hashing
+        new = ids if not self._seen_all else sim.simulation.getDepartedIDList()
         self._seen_all = True
         for vid in new:
             if vid in present and vid not in self.selected and self._wants(vid):
