@@ -17,20 +17,28 @@ HEADER = ("| run | driven | handoffs | model share of distance | collisions with
           "loss driven / SUMO (s) | real-time factor |\n" + "|---" * 14 + "|")
 
 
+def _num(x, fmt: str) -> str:
+    """``x`` formatted, or "–" where the run has no such figure (no car driven)."""
+    return "–" if x is None else format(x, fmt)
+
+
 def row(path: Path) -> str:
-    """One table row of the summary at ``path``."""
+    """One table row of the summary at ``path`` (a run with no driven car: dashes)."""
     d = json.loads(path.read_text())
     name = path.parent.name if path.name == "summary.json" else path.stem
     rel, comp, trips = d["releases"], d["route_completion"], d["trips"]
-    done = f"{comp * 100:.1f} %" if comp < 0.9995 else "100 %"  # never rounded up to 100
+    done = ("–" if comp is None else f"{comp * 100:.1f} %" if comp < 0.9995
+            else "100 %")  # never rounded up to 100
+    share, per_km = d.get("model_distance_share"), d.get("collisions_driven_per_1000_km")
     cells = [name, d["vehicles_driven"], d["junction_handoffs"],
-             f"{d['model_distance_share'] * 100:.0f} %",
-             f"{d['collisions_driven']} / {d['collisions_driven_per_1000_km']:.0f}",
+             "–" if share is None else f"{share * 100:.0f} %",
+             f"{d['collisions_driven']} / {_num(per_km, '.0f')}",
              d["collisions_handed"], d["overlaps_driven"],
              f"{done} ({rel.get('route_end', 0)} of {d['releases_finished']})",
              rel.get("stuck", 0), rel.get("lane_end", 0), d["teleports"],
-             f"{d['driven_mean_speed_mps']:.1f}",
-             f"{trips['driven']['mean_time_loss_s']:.0f} / {trips['sumo']['mean_time_loss_s']:.0f}",
+             _num(d.get("driven_mean_speed_mps"), ".1f"),
+             f"{_num(trips['driven'].get('mean_time_loss_s'), '.0f')} / "
+             f"{_num(trips['sumo'].get('mean_time_loss_s'), '.0f')}",
              f"{d['real_time_factor']:.1f}"]
     return "| " + " | ".join(str(c) for c in cells) + " |"
 
