@@ -8,7 +8,12 @@ is left, the strongest braking remains. Its lateral half, route keeping
 (``keep_route``, :mod:`kigras_sumo.route_guard`), removes the yaw rates that would take
 the front bumper off the vehicle's route within 1.5 s and caps the speed before bends.
 A vehicle standing (< 0.5 m/s) where it could go (safe speed ≥ 3 m/s) is made to go: the
-model's standing-predicts-standing habit otherwise leaves it there (``restart_*``).
+model's standing-predicts-standing habit otherwise leaves it there (``restart_*``). The
+same habit at low speed — slow predicts slow — made a queue drain at a fifth of SUMO's
+rate, its cars creeping at 0.5 m/s² behind leaders that drove off (I-80 drivers pull away
+at 1.5 m/s²): below 10 m/s, with a safe speed 2 m/s or more above its own, a vehicle
+accelerates at 1.5 m/s² or more (``keep_up_*``; ``tools/probe_discharge.py``) — unless
+crossing, oncoming or merging traffic is near (:func:`traffic_near`).
 
 "What is ahead" is read from the very token set the model sees (its frame, its agents,
 within its 50 m — at 19 m/s a stopped car 50 m ahead is about the last one it can still
@@ -68,6 +73,9 @@ class GuardConfig:
     min_turn_radius_m: float = 4.5  # no yaw rate above speed / this (no turning on the spot)
     restart_below: float = 0.5  # standing (below this, m/s) where it could go at …
     restart_clear: float = 3.0  # … this safe speed (m/s) or more (≥ 3.5 m to a stopped car)
+    keep_up_accel: float = 1.5  # slower than keep_up_below (m/s) with a safe speed ≥ …
+    keep_up_margin: float = 2.0  # … this much above its own (m/s): no acceleration below
+    keep_up_below: float = 10.0  # … keep_up_accel (m/s²); 0 turns the rule off
     lane_fence: bool = True  # where the carriageway is known (SUMO): stay on it (lane_fence)
 
     def __post_init__(self) -> None:
@@ -80,10 +88,12 @@ class GuardConfig:
                 and self.route_horizon_s >= DT_MODEL and self.route_tolerance_m >= 0
                 and self.curve_lateral_accel > 0 and self.curve_decel > 0
                 and self.restart_below >= 0 and self.restart_clear > 0
-                and self.min_turn_radius_m >= 0):
+                and self.min_turn_radius_m >= 0 and self.keep_up_accel >= 0
+                and self.keep_up_margin > 0 and self.keep_up_below >= 0):
             raise ValueError("GuardConfig: route_margin_m > 0, 0 < route_heading_deg ≤ 180, "
                              f"route_horizon_s ≥ {DT_MODEL}, route_tolerance_m ≥ 0, curve_* > 0, "
-                             "restart_below ≥ 0, restart_clear > 0, min_turn_radius_m ≥ 0")
+                             "restart_below ≥ 0, restart_clear > 0, min_turn_radius_m ≥ 0, "
+                             "keep_up_accel ≥ 0, keep_up_margin > 0, keep_up_below ≥ 0")
 
 
 def leader_ahead(ts: TokenSet, corridor_m: float, cfg: GuardConfig | None = None
@@ -207,7 +217,32 @@ def _longitudinal(ts: TokenSet, v: np.ndarray, cfg: GuardConfig, vocab: ActionVo
     held = red_ahead(ts) if leaders is None else np.zeros(len(v), bool)
     restart = torch.as_tensor((v < cfg.restart_below) & (clear >= cfg.restart_clear)
                               & (a_max >= smallest_go) & ~held)
-    return unsafe | (restart[:, None] & (accel[None] <= 0.0))
+    unsafe |= restart[:, None] & (accel[None] <= 0.0)
+    # slow where it could be faster: pull away (the same habit at speed — a queue's cars
+    # crept behind leaders that drove off, and the queue drained at a fifth of SUMO's rate)
+    brisk = vocab.accel_values[vocab.accel_values >= cfg.keep_up_accel - 1e-9]
+    if not len(brisk):
+        return unsafe
+    floor = float(brisk.min())  # the gentlest acceleration the rule leaves
+    keep_up = torch.as_tensor((v < cfg.keep_up_below) & (clear >= v + cfg.keep_up_margin)
+                              & (a_max >= floor) & ~held & ~traffic_near(ts, cfg))
+    return unsafe | (keep_up[:, None] & (accel[None] < floor))
+
+
+def traffic_near(ts: TokenSet, cfg: GuardConfig, reach_m: float = 30.0) -> np.ndarray:
+    """(B,) bool: traffic that makes pulling away unwise — a box heading more than
+    ``same_direction_deg`` away from the target's heading (crossing, turning, oncoming)
+    with its centre ahead of the target's rear and within ``reach_m``, or one beside
+    (centre within 4.5 m sideways, 6 m behind to 15 m ahead) closing in sideways faster
+    than 0.3 m/s. Measured: a learned left turner pulled away into the oncoming car it was
+    waiting for; queued cars pulled away into neighbours changing into their lane."""
+    centre, heading, _, _ = (a[:, 1:] for a in box_shapes(ts))  # (B, K, 2), (B, K)
+    x, y = centre[..., 0], centre[..., 1]
+    other = np.cos(heading) < np.cos(np.radians(cfg.same_direction_deg))
+    crossing = other & (np.hypot(x, y) < reach_m) & (x > -2.5)
+    vy = ts.agent_velocity[:, 1:, 1].astype(np.float64)
+    closing = (np.abs(y) < 4.5) & (x > -6.0) & (x < 15.0) & (y * vy < -0.3 * np.abs(y))
+    return (ts.agent_mask[:, 1:] & (crossing | closing)).any(-1)
 
 
 def _lateral(ts: TokenSet, cfg: GuardConfig, vocab: ActionVocab) -> torch.Tensor | None:

@@ -220,6 +220,26 @@ def test_a_standing_car_is_made_to_go_unless_its_light_says_stop():
         assert accel[torch.isfinite(sumo[0]).numpy()].min() > 0
 
 
+def test_a_slow_car_with_the_way_clear_pulls_away_and_one_close_behind_its_leader_may_brake():
+    accel = np.repeat(VOCAB.accel_values, VOCAB.num_yaw_rate)
+
+    def slowest(speed: float, gap: float, v_lead: float) -> float:
+        ts = _tokens(0.0, speed)
+        guarded, _ = guard_logits(torch.zeros(1, len(VOCAB)), ts, CFG,
+                                  leaders=(np.array([gap]), np.array([v_lead])))
+        return float(accel[torch.isfinite(guarded[0]).numpy()].min())
+
+    assert slowest(4.0, np.inf, 0.0) >= CFG.keep_up_accel - 1e-9  # free road: pull away
+    assert slowest(4.0, 30.0, 8.0) >= CFG.keep_up_accel - 1e-9  # its leader drives off
+    assert slowest(4.0, 4.0, 4.0) == VOCAB.accel_values.min()  # close behind: its choice
+    assert slowest(12.0, np.inf, 0.0) == VOCAB.accel_values.min()  # fast already
+    off = replace(CFG, keep_up_below=0.0)
+    ts = _tokens(0.0, 4.0)
+    guarded, _ = guard_logits(torch.zeros(1, len(VOCAB)), ts, off,
+                              leaders=(np.array([np.inf]), np.zeros(1)))
+    assert accel[torch.isfinite(guarded[0]).numpy()].min() == VOCAB.accel_values.min()
+
+
 def test_a_lane_that_leaves_the_route_ends_in_a_stop_and_the_car_goes_back_to_sumo():
     from kigras_sumo.sumo.controller import attach
     from kigras_sumo.sumo.world import lane_end
