@@ -240,6 +240,26 @@ def test_a_slow_car_with_the_way_clear_pulls_away_and_one_close_behind_its_leade
     assert accel[torch.isfinite(guarded[0]).numpy()].min() == VOCAB.accel_values.min()
 
 
+def test_no_pulling_away_while_a_car_beside_closes_in_or_one_crosses_ahead():
+    accel = np.repeat(VOCAB.accel_values, VOCAB.num_yaw_rate)
+
+    def slowest(xy, heading_deg: float) -> float:
+        """Ego at 4 m/s in the middle lane; another car at ``xy`` (m) doing 8 m/s."""
+        world = WorldState(xy=np.array([[0.0, 0.0], xy]), yaw=np.radians([0.0, heading_deg]),
+                           speed=np.array([4.0, 8.0]), length=np.full(2, 4.5),
+                           width=np.full(2, 1.8),
+                           agent_type=np.full(2, AgentType.VEHICLE, np.int8),
+                           valid=np.ones(2, bool))
+        ts = build_tokens(world, np.array([0]), StaticMap.build(_scene().roadmap),
+                          _scene().signals[:, 0], np.array([(False, True, False)]))
+        guarded, _ = guard_logits(torch.zeros(1, len(VOCAB)), ts, CFG)
+        return float(accel[torch.isfinite(guarded[0]).numpy()].min())
+
+    assert slowest((5.0, 3.7), 0.0) >= CFG.keep_up_accel - 1e-9  # beside, keeping its lane
+    assert slowest((5.0, 3.7), -10.0) < 0.0  # beside, changing into ours: the model's call
+    assert slowest((20.0, 8.0), -90.0) < 0.0  # crossing ahead
+
+
 def test_a_lane_that_leaves_the_route_ends_in_a_stop_and_the_car_goes_back_to_sumo():
     from kigras_sumo.sumo.controller import attach
     from kigras_sumo.sumo.world import lane_end

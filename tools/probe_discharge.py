@@ -18,9 +18,9 @@ reports:
 - ``first_s`` / ``last_s``: when the first and the last queued car crossed, s after the
   blockers left (start-up lost time and the time to empty the whole queue);
 - ``pull_away_accel``: the acceleration of queued cars falling behind (2–6 m/s, the leader
-  15–40 m ahead and ≥ 2 m/s faster), over 0.5 s — I-80 drivers in that state: mean
-  1.48 m/s², quartiles 1.09 / 1.58 / 1.92 (134 samples of the 112 car-following pairs,
-  1 s smoothed);
+  15–40 m ahead and ≥ 2 m/s faster), over 0.5 s, beside ``human_i80_pull_away_accel``:
+  I-80 drivers in that state (the car-following pairs of ``../shared/data``, 1 s
+  smoothed; mean 1.48 m/s², quartiles 1.09 / 1.58 / 1.92 over 134 samples);
 - ``crossed``, ``collisions``: cars that crossed by ``--end`` and SUMO collisions among
   queued cars.
 
@@ -149,6 +149,23 @@ def _pull_away(sim, vids: set[str], behind: dict[str, float]) -> list[float]:
     return out
 
 
+def human_pull_away() -> dict:
+    """The same state in the I-80 car-following pairs (``../shared/data``): follower at
+    2–6 m/s, its leader 15–40 m ahead (bumper to bumper) and ≥ 2 m/s faster; the
+    follower's acceleration smoothed over 1 s. ``{"n": 0}`` without the data."""
+    from kigras_sumo.data.carfollowing import DEFAULT_PATH, read_pairs
+
+    if not (ROOT / DEFAULT_PATH).exists():
+        return {"n": 0}
+    out = []
+    for p in read_pairs(ROOT / DEFAULT_PATH):
+        v, gap = p.follower_speed, p.gap()
+        a = np.convolve(np.gradient(v, p.dt), np.ones(10) / 10, "same")
+        state = (v > 2.0) & (v < 6.0) & (gap > 15.0) & (gap < 40.0) & (p.leader_speed - v > 2.0)
+        out += a[state].tolist()
+    return _stats(out)
+
+
 def _stats(a: list[float]) -> dict:
     """Count, mean and quartiles of accelerations (m/s²)."""
     if not a:
@@ -197,7 +214,8 @@ def main() -> int:
                            if flows else None, "runs": runs}
     emit({"tool": "probe_discharge", "machine": machine(), "lanes": args.lanes,
           "per_lane": args.per_lane, "guard": not args.no_guard, "set": options,
-          "end_s": args.end, **result}, args.out)
+          "end_s": args.end, "human_i80_pull_away_accel": human_pull_away(), **result},
+         args.out)
     return 0
 
 
