@@ -290,3 +290,28 @@ def test_a_lane_that_leaves_the_route_ends_in_a_stop_and_the_car_goes_back_to_su
         assert ctl.counters.releases == {"lane_end": 1}
         assert 0.0 <= min(ends) < 5.0  # it stopped at the end of BC_0, not on the ramp
         assert "car" in sim.vehicle.getIDList() and sim.vehicle.getRoadID("car") == "BC"
+
+
+def test_a_learned_car_lets_in_a_sumo_car_that_must_change_into_its_lane():
+    """A SUMO car in BC_1 bound for the exit (BC_0 → CR2) beside a platoon of learned cars
+    in BC_0 that hold their speed: the one behind it follows the blinking car as a leader
+    and opens the gap (without: it stood at the end of BC_1 — the freeway's weave)."""
+    from kigras_sumo.sumo.controller import attach
+
+    def run(guard):
+        with sumo_on("freeway") as (sim, controllers):
+            sim.route.add("exit", ["BC", "CR2"])
+            sim.vehicle.add("m", "exit", departPos="640", departSpeed="8", departLane="1")
+            for k in reversed(range(6)):  # a platoon 10 m front to front, no gap for m
+                sim.vehicle.add(f"c{k}", "exit", departPos=str(600 + 10 * k), departSpeed="8",
+                                departLane="0")
+            ctl = attach(sim, _steering_model(0.0), ids="^c", guard=guard, sampling=GREEDY)
+            controllers.append(ctl)
+            lanes = []
+            for _ in range(200):
+                sim.simulationStep()
+                if "m" in sim.vehicle.getIDList():
+                    lanes.append(sim.vehicle.getLaneID("m"))
+            return lanes
+
+    assert "BC_0" in run(CFG) and "CR2_0" in run(CFG)
