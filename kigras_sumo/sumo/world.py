@@ -124,7 +124,7 @@ def lane_leaders(sim, vids: list[str], world: WorldState, index: dict[str, int],
                        (give_way or {}).get(v, np.inf))
             if stop < gap[k]:
                 gap[k], speed[k] = stop, 0.0
-            merge, merge_speed = merging_leader(sim, v, learned, speed_of)
+            merge, merge_speed = merging_leader(sim, v, learned, speed_of, v_own)
             if merge < gap[k]:
                 gap[k], speed[k] = merge, merge_speed
         except Exception:  # noqa: BLE001 - no lane leader known for this one
@@ -135,22 +135,28 @@ def lane_leaders(sim, vids: list[str], world: WorldState, index: dict[str, int],
 MERGE_REACH_M = 30.0  # SUMO's drivers changing into a learned car's lane, let in within this
 
 
-def merging_leader(sim, vid: str, learned: set[str], speed_of: Callable[[str], float]
-                   ) -> tuple[float, float]:
+MERGE_DECEL = 3.0  # … if letting it in needs no harder braking than this (m/s²)
+
+
+def merging_leader(sim, vid: str, learned: set[str], speed_of: Callable[[str], float],
+                   v_own: float) -> tuple[float, float]:
     """Gap (m, bumper to bumper) and speed (m/s) of the nearest SUMO-driven vehicle ahead
-    in a lane beside ``vid``'s, at most MERGE_REACH_M ahead, whose blinker says it wants
-    into ``vid``'s lane — followed as a leader, as SUMO's cooperative drivers do (inf, 0:
-    none). Without it, learned cars closed every gap of the freeway's weave: SUMO's cars
-    that had to change lanes for their exit reached the lane's end and stood there, and
-    the queue behind them never cleared."""
+    in a lane beside ``vid``'s (at ``v_own`` m/s), at most MERGE_REACH_M ahead, whose
+    blinker says it wants into ``vid``'s lane and which ``vid`` can let in braking at most
+    MERGE_DECEL — followed as a leader, as SUMO's cooperative drivers do (inf, 0: none).
+    Without it, learned cars closed every gap of the freeway's weave: SUMO's cars that
+    had to change lanes for their exit reached the lane's end and stood there, and the
+    queue behind them never cleared. Without the braking bound, learned cars braked hard
+    for cars blinking beside them and SUMO's followers ran into them."""
     best, best_speed = np.inf, 0.0
     for mode, wants in ((0b010, 0b01), (0b011, 0b10)):  # left leaders blinking right, …
         for other, dist in sim.vehicle.getNeighbors(vid, mode):
             if other in learned or not sim.vehicle.getSignals(other) & wants:
                 continue
-            gap = max(dist + sim.vehicle.getMinGap(vid), 0.0)
-            if gap <= MERGE_REACH_M and gap < best:
-                best, best_speed = gap, speed_of(other)
+            gap, speed = max(dist + sim.vehicle.getMinGap(vid), 0.0), speed_of(other)
+            need = (v_own * v_own - speed * speed) / (2.0 * max(gap, 0.1))  # m/s²
+            if gap <= MERGE_REACH_M and gap < best and need <= MERGE_DECEL:
+                best, best_speed = gap, speed
     return best, best_speed
 
 
