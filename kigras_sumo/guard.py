@@ -13,7 +13,8 @@ same habit at low speed — slow predicts slow — made a queue drain at a fifth
 rate, its cars creeping at 0.5 m/s² behind leaders that drove off (I-80 drivers pull away
 at 1.5 m/s²): below 10 m/s, with a safe speed 2 m/s or more above its own, a vehicle
 accelerates at 1.5 m/s² or more (``keep_up_*``; ``tools/probe_discharge.py``) — unless
-crossing, oncoming or merging traffic is near (:func:`traffic_near`).
+crossing, oncoming or merging traffic is near (:func:`traffic_near`); in SUMO only, where
+the leaders along the lanes are known.
 
 "What is ahead" is read from the very token set the model sees (its frame, its agents,
 within its 50 m — at 19 m/s a stopped car 50 m ahead is about the last one it can still
@@ -220,8 +221,10 @@ def _longitudinal(ts: TokenSet, v: np.ndarray, cfg: GuardConfig, vocab: ActionVo
     unsafe |= restart[:, None] & (accel[None] <= 0.0)
     # slow where it could be faster: pull away (the same habit at speed — a queue's cars
     # crept behind leaders that drove off, and the queue drained at a fifth of SUMO's rate)
+    # only where the leaders along the lanes are known (SUMO): from the tokens alone
+    # (NGSIM rollouts) it cost realism — meta 0.722 → 0.713, collisions 4.7 → 5.3 %
     brisk = vocab.accel_values[vocab.accel_values >= cfg.keep_up_accel - 1e-9]
-    if not len(brisk):
+    if leaders is None or not len(brisk):
         return unsafe
     floor = float(brisk.min())  # the gentlest acceleration the rule leaves
     keep_up = torch.as_tensor((v < cfg.keep_up_below) & (clear >= v + cfg.keep_up_margin)

@@ -233,6 +233,8 @@ def test_a_slow_car_with_the_way_clear_pulls_away_and_one_close_behind_its_leade
     assert slowest(4.0, 30.0, 8.0) >= CFG.keep_up_accel - 1e-9  # its leader drives off
     assert slowest(4.0, 4.0, 4.0) == VOCAB.accel_values.min()  # close behind: its choice
     assert slowest(12.0, np.inf, 0.0) == VOCAB.accel_values.min()  # fast already
+    tokens_only, _ = guard_logits(torch.zeros(1, len(VOCAB)), _tokens(0.0, 4.0), CFG)
+    assert accel[torch.isfinite(tokens_only[0]).numpy()].min() < 0.0  # SUMO only
     off = replace(CFG, keep_up_below=0.0)
     ts = _tokens(0.0, 4.0)
     guarded, _ = guard_logits(torch.zeros(1, len(VOCAB)), ts, off,
@@ -252,7 +254,8 @@ def test_no_pulling_away_while_a_car_beside_closes_in_or_one_crosses_ahead():
                            valid=np.ones(2, bool))
         ts = build_tokens(world, np.array([0]), StaticMap.build(_scene().roadmap),
                           _scene().signals[:, 0], np.array([(False, True, False)]))
-        guarded, _ = guard_logits(torch.zeros(1, len(VOCAB)), ts, CFG)
+        guarded, _ = guard_logits(torch.zeros(1, len(VOCAB)), ts, CFG,
+                                  leaders=(np.array([np.inf]), np.zeros(1)))
         return float(accel[torch.isfinite(guarded[0]).numpy()].min())
 
     assert slowest((5.0, 3.7), 0.0) >= CFG.keep_up_accel - 1e-9  # beside, keeping its lane
