@@ -133,8 +133,6 @@ def lane_leaders(sim, vids: list[str], world: WorldState, index: dict[str, int],
 
 
 MERGE_REACH_M = 30.0  # SUMO's drivers changing into a learned car's lane, let in within this
-
-
 MERGE_DECEL = 3.0  # … if letting it in needs no harder braking than this (m/s²)
 
 
