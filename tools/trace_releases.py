@@ -1,7 +1,7 @@
 """Where and why learned cars are released, and which stand at the end; JSON out.
 
     python tools/trace_releases.py intersection [--end 600] [--no-guard] [--seed 0]
-        [--takeover 0.5] [--sublane 0.8] [--set FIELD=VALUE …] [--out F]
+        [--takeover 0.5] [--sublane 0.8] [--no-approach] [--set FIELD=VALUE …] [--out F]
 
 Runs the scenario like ``kigras-sumo run`` (libsumo, collision checks, no outputs) and
 records every SUMO collision with a selected car (type, collider and victim, L = driven by
@@ -89,9 +89,11 @@ def _who(ctl, vid: str) -> str:
 
 def trace(scenario: str, end: float, guard: bool, seed: int, takeover: float,
           extra: tuple[str, ...] = (), options: dict | None = None,
-          sublane: float | None = None) -> dict:
+          sublane: float | None = None, approach: bool = True) -> dict:
     """``extra``: more SUMO options; ``options``: GuardConfig and TakeoverConfig fields;
-    ``sublane``: SUMO's lateral resolution (m; None: whole lanes)."""
+    ``sublane``: SUMO's lateral resolution (m; None: whole lanes); ``approach``: keep the
+    per-step snapshots of every vehicle for the collisions' ``before`` (the cost of long
+    traces: off makes an hour of the freeway several times faster)."""
     import libsumo as sim
 
     from kigras_sumo.guard import GuardConfig
@@ -120,7 +122,8 @@ def trace(scenario: str, end: float, guard: bool, seed: int, takeover: float,
     try:
         while sim.simulation.getTime() < end - 1e-9:
             sim.simulationStep()
-            past.append(_snapshot(sim, sizes))
+            if approach:
+                past.append(_snapshot(sim, sizes))
             now = {}
             for c in sim.simulation.getCollisions():
                 now[frozenset((c.collider, c.victim))] = c
@@ -165,12 +168,15 @@ def main() -> int:
                     help="SUMO's lateral resolution as in kigras-sumo run (0: whole lanes)")
     ap.add_argument("--sumo-args", default="", help="more SUMO options, e.g. "
                     "'--lateral-resolution 0.8'")
+    ap.add_argument("--no-approach", action="store_true",
+                    help="skip the collisions' approach (per-step snapshots; long traces)")
     ap.add_argument("--set", action="append", default=[], metavar="FIELD=VALUE",
                     help="a GuardConfig or TakeoverConfig field, e.g. lane_end_s=0")
     args = ap.parse_args()
     options = {k: _value(v) for k, v in (kv.split("=", 1) for kv in args.set)}
     result = trace(args.scenario, args.end, not args.no_guard, args.seed, args.takeover,
-                   tuple(args.sumo_args.split()), options, args.sublane)
+                   tuple(args.sumo_args.split()), options, args.sublane,
+                   not args.no_approach)
     emit({"tool": "trace_releases", "machine": machine(), "scenario": args.scenario,
           "end_s": args.end, "guard": not args.no_guard, "seed": args.seed,
           "sumo_args": args.sumo_args, "sublane_m": args.sublane, "set": options, **result},
