@@ -97,8 +97,8 @@ class GuardConfig:
                              "keep_up_accel ≥ 0, keep_up_margin > 0, keep_up_below ≥ 0")
 
 
-def leader_ahead(ts: TokenSet, corridor_m: float, cfg: GuardConfig | None = None
-                 ) -> tuple[np.ndarray, np.ndarray]:
+def leader_ahead(ts: TokenSet, corridor_m: float, cfg: GuardConfig | None = None,
+                 shapes: tuple[np.ndarray, ...] | None = None) -> tuple[np.ndarray, np.ndarray]:
     """For each of the B targets: the gap (m) from its front to the nearest box ahead in
     its corridor (inf if none; 0 if one already overlaps it) and that box's speed along
     the target's heading (m/s, ≥ 0). Both (B,) float64.
@@ -113,11 +113,12 @@ def leader_ahead(ts: TokenSet, corridor_m: float, cfg: GuardConfig | None = None
 
     With ``cfg``, a box heading more than ``same_direction_deg`` away from the target
     (crossing, turning, oncoming: at a junction the straight corridor meets them all)
-    counts only when it is imminent, within speed · ``imminent_s`` + 5 m."""
+    counts only when it is imminent, within speed · ``imminent_s`` + 5 m. ``shapes``:
+    :func:`~kigras_sumo.side_guard.box_shapes` of ``ts`` if already computed."""
     ego = ts.agent_vectors[:, 0, :, :2]  # (B, 4, 2) corners, axis-aligned in its frame
     half_len = np.abs(ego[..., 0]).max(-1)[:, None]
     half_wid = (np.abs(ego[..., 1]).max(-1) + corridor_m)[:, None, None]
-    centre, heading, length, width = (a[:, 1:] for a in box_shapes(ts))  # (B, K)
+    centre, heading, length, width = (a[:, 1:] for a in shapes or box_shapes(ts))
     along = np.linspace(-1.0, 1.0, LEADER_CIRCLES) * np.maximum(
         0.5 * (length - width), 0.0)[..., None]  # (B, K, C) offsets along each box
     cx = centre[..., 0, None] + along * np.cos(heading)[..., None]
@@ -166,9 +167,10 @@ def guard_logits(logits: torch.Tensor, ts: TokenSet, cfg: GuardConfig,
     (:mod:`kigras_sumo.lane_fence`; inf room: none) — it wins over the other lateral
     rules when together they would leave nothing."""
     v = ts.agent_velocity[:, 0, 0].astype(np.float64)
-    unsafe = _longitudinal(ts, v, cfg, vocab, leaders).to(logits.device)
+    shapes = box_shapes(ts)  # every rule's view of the boxes, computed once
+    unsafe = _longitudinal(ts, v, cfg, vocab, leaders, shapes).to(logits.device)
     unsafe |= _turning_on_the_spot(v, cfg, vocab, logits.device)
-    lateral = _lateral(ts, cfg, vocab)
+    lateral = _lateral(ts, cfg, vocab, shapes)
     if fence is not None and cfg.lane_fence:
         fenced = fence_mask(*fence, v, vocab.yaw_rate_values)
         both = fenced if lateral is None else lateral | fenced
@@ -194,10 +196,11 @@ def red_ahead(ts: TokenSet, reach_m: float = 30.0) -> np.ndarray:
 
 
 def _longitudinal(ts: TokenSet, v: np.ndarray, cfg: GuardConfig, vocab: ActionVocab,
-                  leaders: tuple[np.ndarray, np.ndarray] | None) -> torch.Tensor:
+                  leaders: tuple[np.ndarray, np.ndarray] | None,
+                  shapes: tuple[np.ndarray, ...]) -> torch.Tensor:
     """(B, A) bool: accelerations above the safe speed (leaders, bends), and — standing
     where it could go — the ones that keep it standing."""
-    gap, v_lead = leader_ahead(ts, cfg.corridor_m, cfg)
+    gap, v_lead = leader_ahead(ts, cfg.corridor_m, cfg, shapes)
     clear = safe_speed(gap, v_lead, cfg)  # behind what stands or drives ahead
     if leaders is not None:
         clear = np.minimum(clear, safe_speed(*leaders, cfg))
@@ -228,18 +231,21 @@ def _longitudinal(ts: TokenSet, v: np.ndarray, cfg: GuardConfig, vocab: ActionVo
         return unsafe
     floor = float(brisk.min())  # the gentlest acceleration the rule leaves
     keep_up = torch.as_tensor((v < cfg.keep_up_below) & (clear >= v + cfg.keep_up_margin)
-                              & (a_max >= floor) & ~held & ~traffic_near(ts, cfg))
+                              & (a_max >= floor) & ~held
+                              & ~traffic_near(ts, cfg, shapes=shapes))
     return unsafe | (keep_up[:, None] & (accel[None] < floor))
 
 
-def traffic_near(ts: TokenSet, cfg: GuardConfig, reach_m: float = 30.0) -> np.ndarray:
+def traffic_near(ts: TokenSet, cfg: GuardConfig, reach_m: float = 30.0,
+                 shapes: tuple[np.ndarray, ...] | None = None) -> np.ndarray:
     """(B,) bool: traffic that makes pulling away unwise — a box heading more than
     ``same_direction_deg`` away from the target's heading (crossing, turning, oncoming)
     with its centre ahead of the target's rear and within ``reach_m``, or one beside
     (centre within 4.5 m sideways, 6 m behind to 15 m ahead) closing in sideways faster
     than 0.3 m/s. Measured: a learned left turner pulled away into the oncoming car it was
-    waiting for; queued cars pulled away into neighbours changing into their lane."""
-    centre, heading, _, _ = (a[:, 1:] for a in box_shapes(ts))  # (B, K, 2), (B, K)
+    waiting for; queued cars pulled away into neighbours changing into their lane.
+    ``shapes``: :func:`~kigras_sumo.side_guard.box_shapes` of ``ts`` if already computed."""
+    centre, heading, _, _ = (a[:, 1:] for a in shapes or box_shapes(ts))  # (B, K, 2), (B, K)
     x, y = centre[..., 0], centre[..., 1]
     other = np.cos(heading) < np.cos(np.radians(cfg.same_direction_deg))
     crossing = other & (np.hypot(x, y) < reach_m) & (x > -2.5)
@@ -248,7 +254,8 @@ def traffic_near(ts: TokenSet, cfg: GuardConfig, reach_m: float = 30.0) -> np.nd
     return (ts.agent_mask[:, 1:] & (crossing | closing)).any(-1)
 
 
-def _lateral(ts: TokenSet, cfg: GuardConfig, vocab: ActionVocab) -> torch.Tensor | None:
+def _lateral(ts: TokenSet, cfg: GuardConfig, vocab: ActionVocab,
+             shapes: tuple[np.ndarray, ...]) -> torch.Tensor | None:
     """(B, J) bool, the yaw rates removed (never all): off the route, or into another box
     unless that leaves none on the route (None: both rules off)."""
     w = vocab.yaw_rate_values
@@ -256,7 +263,7 @@ def _lateral(ts: TokenSet, cfg: GuardConfig, vocab: ActionVocab) -> torch.Tensor
                      cfg.route_tolerance_m) if cfg.keep_route else None)
     if not cfg.steer_clear:
         return off
-    side = steering_conflicts(ts, w, cfg.steer_margin_m)
+    side = steering_conflicts(ts, w, cfg.steer_margin_m, shapes)
     if off is None:
         return side
     both = off | side

@@ -117,7 +117,16 @@ class VectorEncoder(nn.Module):
     PointNet-style: a per-vector layer, max-pooling over the element's vectors, then an
     MLP on the pooled feature — the wide layers run once per element, not per vector
     (the vectors outnumber the elements 6 : 1, and this is most of a decision's cost).
+
+    The per-vector layer is one matrix product that also carries its bias and the mask:
+    each vector's 7 features get a 1 (the bias row) and its padding flag, whose weight
+    row is −1e30, so a padding vector can never be the maximum. ReLU commutes with the
+    max, so it acts on the pooled (n× smaller) feature, and an element without vectors
+    pools to relu(−1e30) = 0 — the same embeddings as relu, zeroing the padding and
+    pooling, without three passes over the (…, n, d) tensor.
     """
+
+    PADDING = -1e30  # the padding flag's weight: far below any real pre-activation
 
     def __init__(self, d: int) -> None:
         super().__init__()
@@ -127,9 +136,14 @@ class VectorEncoder(nn.Module):
     def forward(self, vec: torch.Tensor, mask: torch.Tensor) -> torch.Tensor:
         delta = vec[..., 2:] - vec[..., :2]
         length = delta.norm(dim=-1, keepdim=True)
-        feats = torch.cat([vec, delta / length.clamp_min(1e-3), length], dim=-1)  # (..., n, 7)
-        h = torch.relu(self.point(feats)).masked_fill(~mask[..., None], 0.0)  # ReLU ≥ 0
-        return self.mlp(h.amax(dim=-2))  # an element without vectors pools to zeros
+        pad = (~mask[..., None]).to(vec.dtype)
+        feats = torch.cat([vec, delta / length.clamp_min(1e-3), length,
+                           torch.ones_like(length), pad], dim=-1)  # (..., n, 9)
+        w = self.point.weight
+        w = torch.cat([w, self.point.bias[:, None], w.new_full((w.shape[0], 1), self.PADDING)],
+                      dim=1)  # (d, 9)
+        pooled = torch.relu(F.linear(feats, w).amax(dim=-2))
+        return self.mlp(pooled)
 
 
 class Block(nn.Module):

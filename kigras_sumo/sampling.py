@@ -32,13 +32,19 @@ class SamplingConfig:
 def _draw(probs: torch.Tensor, gen: torch.Generator | None) -> torch.Tensor:
     """One index per row of ``probs`` (B, N) (rows need not sum to 1), by inverse CDF: a
     uniform draw against the row's cumulative mass (6× faster than torch.multinomial
-    here). Zero-probability entries are never drawn."""
+    here; the binary search of ``searchsorted`` counts the entries of the cumulative mass
+    ≤ the draw without a pass over the row). Zero-probability entries are never drawn:
+    a row whose draw lands on one (rounding at its end, or a row without mass) takes its
+    most likely entry."""
     cum = probs.cumsum(-1)
     u = torch.rand(probs.shape[0], 1, generator=gen, dtype=cum.dtype,
                    device=gen.device if gen is not None else cum.device).to(cum.device)
     u = u * cum[:, -1:]
-    idx = (cum <= u).sum(-1).clamp_max(probs.shape[-1] - 1)
-    return torch.where(probs.gather(-1, idx[:, None])[:, 0] > 0, idx, probs.argmax(-1))
+    idx = torch.searchsorted(cum, u, right=True)[:, 0].clamp_max(probs.shape[-1] - 1)
+    bad = ~(probs.gather(-1, idx[:, None])[:, 0] > 0)
+    if bad.any():
+        idx = torch.where(bad, probs.argmax(-1), idx)
+    return idx
 
 
 def _ascending(probs: torch.Tensor) -> torch.Tensor:
@@ -52,15 +58,21 @@ def _ascending(probs: torch.Tensor) -> torch.Tensor:
 def nucleus_mask(probs: torch.Tensor, p: float) -> torch.Tensor:
     """Which entries of each row of ``probs`` (B, A) are in its nucleus (B, A) bool: the
     most likely entries down to the first one at which their mass reaches p (entries
-    tied with that one are kept too; zero-probability entries never are)."""
-    possible = (probs > 0) | (probs == probs.amax(-1, keepdim=True))  # ≥ 1 per row
+    tied with that one are kept too; zero-probability entries never are).
+
+    The nucleus is everything ≥ its smallest member, the threshold; a row's threshold is
+    > 0 whenever the row has mass (p < 1), so ``probs ≥ threshold`` keeps no zero. A
+    row without mass (all zeros) keeps its maximum, i.e. all of it, as does p ≥ 1.
+    """
     if p >= 1.0:  # all of it (a float cumulative sum may not reach 1 exactly)
-        return possible
+        return (probs > 0) | (probs == probs.amax(-1, keepdim=True))  # ≥ 1 per row
     desc = _ascending(probs).flip(-1)
     cum = desc.cumsum(-1)
-    n = ((cum - desc) < p * cum[:, -1:]).sum(-1, keepdim=True).clamp_min(1)  # (B, 1)
+    before = cum - desc  # (B, A) the mass ahead of each entry: non-decreasing
+    n = torch.searchsorted(before, p * cum[:, -1:]).clamp_min(1)  # (B, 1) entries < p·mass
     threshold = desc.gather(-1, n - 1)
-    return (probs >= threshold) & possible
+    threshold = torch.where(threshold > 0, threshold, desc[:, :1])
+    return probs >= threshold
 
 
 def top_p_filter(logits: torch.Tensor, p: float) -> torch.Tensor:
@@ -87,5 +99,5 @@ def sample(logits: torch.Tensor, cfg: SamplingConfig = SamplingConfig(),
         flat = top_k_filter(flat, cfg.top_k)
     probs = torch.softmax(flat.float(), -1)
     if cfg.mode == "top_p":
-        probs = probs * nucleus_mask(probs, cfg.top_p)
+        probs = probs.masked_fill_(~nucleus_mask(probs, cfg.top_p), 0.0)
     return _draw(probs, generator).reshape(shape)

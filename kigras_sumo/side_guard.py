@@ -140,15 +140,16 @@ def _gap_acceptance(points: torch.Tensor, heads: torch.Tensor, speed: np.ndarray
     return hit.any(-1).any(-1)
 
 
-def steering_conflicts(ts: TokenSet, yaw_rates: np.ndarray, margin_m: float) -> torch.Tensor:
+def steering_conflicts(ts: TokenSet, yaw_rates: np.ndarray, margin_m: float,
+                       shapes: tuple[np.ndarray, ...] | None = None) -> torch.Tensor:
     """(B, J) bool: the yaw rates that would bring the target into another box within
     CHECK_S, or cut in front of one coming from behind beside it, or behind one ahead
     beside it, within FOLLOWER_S (:func:`_gap_acceptance`). A box ahead that
     going straight meets too masks nothing (braking's business); the gap acceptance of
     the ones beside masks straight on too, so that a car already angled across the lane
-    line steers back."""
+    line steers back. ``shapes``: :func:`box_shapes` of ``ts`` if already computed."""
     centre, heading, length, width = (torch.as_tensor(a, dtype=torch.float32)
-                                      for a in box_shapes(ts))
+                                      for a in shapes or box_shapes(ts))
     speed = np.maximum(ts.agent_velocity[:, 0, 0].astype(np.float64), 0.0)
     points, heads = arc_checkpoints(speed, np.zeros(len(speed)), yaw_rates, FOLLOWER_S)
     near = _near_boxes(ts, centre, speed)  # (B, N) indices of the boxes within reach

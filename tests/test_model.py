@@ -104,3 +104,26 @@ def test_padding_slots_nobody_uses_are_trimmed_without_changing_the_scene_tokens
         monkeypatch.setattr(StepBatch, "trimmed", lambda self: self)
         full = model._encode(padded)
     torch.testing.assert_close(trimmed, full, atol=1e-5, rtol=1e-5)
+
+
+def test_the_vector_encoders_one_product_equals_relu_masking_and_pooling():
+    """The padding flag and the bias ride in the per-vector product (model.VectorEncoder):
+    the same embeddings and gradients as the plain relu → zero the padding → max-pool."""
+    from kigras_sumo.model import VectorEncoder
+
+    torch.manual_seed(0)
+    enc = VectorEncoder(16)
+    vec = (torch.randn(6, 5, 8, 4) * 30.0).requires_grad_()
+    mask = torch.rand(6, 5, 8) > 0.4
+    mask[0, 0] = False  # an element without vectors pools to zeros
+    delta = vec[..., 2:] - vec[..., :2]
+    length = delta.norm(dim=-1, keepdim=True)
+    feats = torch.cat([vec, delta / length.clamp_min(1e-3), length], dim=-1)
+    h = torch.relu(enc.point(feats)).masked_fill(~mask[..., None], 0.0)
+    reference = enc.mlp(h.amax(dim=-2))
+    got = enc(vec, mask)
+    torch.testing.assert_close(got, reference, atol=1e-5, rtol=1e-5)
+    g_ref = torch.autograd.grad(reference.sum(), [vec, enc.point.weight, enc.point.bias])
+    g_got = torch.autograd.grad(got.sum(), [vec, enc.point.weight, enc.point.bias])
+    for a, b in zip(g_got, g_ref, strict=True):
+        torch.testing.assert_close(a, b, atol=1e-4, rtol=1e-4)

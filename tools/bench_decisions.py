@@ -53,9 +53,22 @@ def decide(model, cache, world, targets, static, signals, route, prev, gen, guar
     return sample(logits, SamplingConfig(), gen)
 
 
+def _count_cpu_attention() -> None:
+    """Teach torch's flop counter the CPU flash-attention kernel (it counts the CUDA ones
+    only and would report 0 for every attention of the model on a CPU)."""
+    from torch.utils import flop_counter as fc
+
+    op = torch.ops.aten._scaled_dot_product_flash_attention_for_cpu
+    if op not in fc.flop_registry and op.default not in fc.flop_registry:
+        fc.register_flop_formula(op)(lambda q, k, v, *_, out_shape=None, **__:
+                                     fc.sdpa_flop_count(q, k, v))
+
+
 def flops_per_decision(model, cache, args) -> float:
+    """FLOPs of one decision (torch's counter: the matrix products and the attention)."""
     from torch.utils.flop_counter import FlopCounterMode
 
+    _count_cpu_attention()
     with FlopCounterMode(display=False) as fc:
         decide(model, cache, *args)
     return fc.get_total_flops() / len(args[1])
