@@ -34,7 +34,7 @@ run --guard`` turns it on, and the summary says how often it had to intervene.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, fields
 
 import numpy as np
 import torch
@@ -42,6 +42,7 @@ import torch
 from kigras_sumo.actions import ActionVocab
 from kigras_sumo.constants import DT_MODEL
 from kigras_sumo.lane_fence import fence_mask
+from kigras_sumo.parallel import thread_map
 from kigras_sumo.route_guard import curve_speed, off_route
 from kigras_sumo.side_guard import box_shapes, steering_conflicts
 from kigras_sumo.tokens import TokenSet
@@ -151,11 +152,33 @@ def safe_speed(gap: np.ndarray, v_lead: np.ndarray, cfg: GuardConfig) -> np.ndar
     return np.where(np.isfinite(gap), v, np.inf)
 
 
+SPLIT_ROWS = 64  # targets per thread at least: smaller batches are guarded in one pass
+
+
 def guard_logits(logits: torch.Tensor, ts: TokenSet, cfg: GuardConfig,
                  vocab: ActionVocab = ActionVocab(),
                  leaders: tuple[np.ndarray, np.ndarray] | None = None,
                  fence: tuple[np.ndarray, ...] | None = None
                  ) -> tuple[torch.Tensor, torch.Tensor]:
+    """:func:`guard_rows` (see there) of a batch, its rows split over torch's threads
+    (:func:`~kigras_sumo.parallel.thread_map`; each target's rules see only its own
+    row: the same result in one pass)."""
+    workers = min(torch.get_num_threads(), len(logits) // SPLIT_ROWS)
+    if workers <= 1:
+        return guard_rows(logits, ts, cfg, vocab, leaders, fence)
+    take = lambda arrays, r: None if arrays is None else tuple(a[r] for a in arrays)  # noqa: E731
+    parts = thread_map(lambda r: guard_rows(
+        logits[r], TokenSet(**{f.name: getattr(ts, f.name)[r] for f in fields(ts)}), cfg,
+        vocab, take(leaders, r), take(fence, r)),
+        np.array_split(np.arange(len(logits)), workers), workers)
+    return torch.cat([p[0] for p in parts]), torch.cat([p[1] for p in parts])
+
+
+def guard_rows(logits: torch.Tensor, ts: TokenSet, cfg: GuardConfig,
+               vocab: ActionVocab = ActionVocab(),
+               leaders: tuple[np.ndarray, np.ndarray] | None = None,
+               fence: tuple[np.ndarray, ...] | None = None
+               ) -> tuple[torch.Tensor, torch.Tensor]:
     """Logits (B, A) with the unsafe actions set to −inf, and the probability mass (B,)
     the model had put on them (0 where the guard left the choice alone).
 

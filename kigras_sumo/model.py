@@ -28,6 +28,7 @@ import torch
 import torch.nn.functional as F
 from torch import nn
 
+from kigras_sumo.parallel import thread_map
 from kigras_sumo.types import AgentType, MapType, SignalState
 
 
@@ -233,20 +234,28 @@ class KigrasModel(nn.Module):
     def num_parameters(self) -> int:
         return sum(p.numel() for p in self.parameters())
 
-    INFERENCE_CHUNK = 256  # step tokens fused at once without grad: stays in the caches
+    INFERENCE_CHUNK = 64  # step tokens fused at once without grad: stays in the caches
+    MIN_CHUNK = 16  # sequences: below, one pass on all threads beats splitting the batch
 
     def encode(self, b: StepBatch) -> torch.Tensor:
-        """Scene tokens (B, T, d) of every step of the batch (without grad, in chunks of
-        INFERENCE_CHUNK sequences × steps: the same result, measured faster on a CPU)."""
+        """Scene tokens (B, T, d) of every step of the batch.
+
+        Without grad and with one step per sequence (a decision), in chunks of at most
+        INFERENCE_CHUNK sequences of similar agent counts (each trimmed to its own
+        busiest), fused side by side on torch's threads, one each
+        (:func:`~kigras_sumo.parallel.thread_map`):
+        the same result as one pass, measured faster on a CPU."""
         n = b.prev.numel()
-        if torch.is_grad_enabled() or n <= self.INFERENCE_CHUNK or b.prev.shape[1] != 1:
+        if torch.is_grad_enabled() or b.prev.shape[1] != 1:
             return self._encode(b)
-        # chunks of similar agent counts: each is trimmed to its own busiest sequence
+        workers = torch.get_num_threads()
+        size = min(self.INFERENCE_CHUNK, -(-n // workers))
+        if size >= n or size < self.MIN_CHUNK:
+            return self._encode(b)
         order = b.agent_mask.sum((1, 2)).argsort(stable=True)
-        parts = [self._encode(StepBatch(**{k: v[order[lo:lo + self.INFERENCE_CHUNK]]
-                                           for k, v in b.__dict__.items()}))
-                 for lo in range(0, n, self.INFERENCE_CHUNK)]
-        return torch.cat(parts)[order.argsort()]
+        chunks = [StepBatch(**{k: v[order[lo:lo + size]] for k, v in b.__dict__.items()})
+                  for lo in range(0, n, size)]
+        return torch.cat(thread_map(self._encode, chunks, workers))[order.argsort()]
 
     def _encode(self, b: StepBatch) -> torch.Tensor:
         b = b.trimmed()

@@ -1,13 +1,16 @@
-"""Process pools for embarrassingly parallel batch work (one code path for 1 or N workers)."""
+"""Process pools for embarrassingly parallel batch work (one code path for 1 or N workers),
+and a thread pool for splitting one batch's tensor work over the cores."""
 
 from __future__ import annotations
 
 import multiprocessing as mp
 import os
-from concurrent.futures import ProcessPoolExecutor
+from collections.abc import Callable
+from concurrent.futures import ProcessPoolExecutor, ThreadPoolExecutor
 from typing import Any
 
 _SHARED: Any = None
+_THREADS: list[ThreadPoolExecutor] = []  # created on first use, one per process
 
 
 def _install(value: Any) -> None:
@@ -59,3 +62,28 @@ def default_workers() -> int:
         return max(1, len(os.sched_getaffinity(0)))
     except AttributeError:  # not Linux
         return max(1, os.cpu_count() or 1)
+
+
+def thread_map(fn: Callable, chunks: list, workers: int) -> list:
+    """``[fn(c) for c in chunks]``, the chunks spread over ``workers`` Python threads that
+    run torch single-threaded (torch's and numpy's large operations release the GIL): on
+    small tensors (64-d tokens, 16-d heads) this scales with the cores where torch's own
+    intra-op threads do not. Each thread keeps the caller's grad and inference mode;
+    torch's thread count is ``workers`` again afterwards. Not re-entrant."""
+    import torch
+
+    if workers <= 1 or len(chunks) <= 1:
+        return [fn(c) for c in chunks]
+    if not _THREADS or _THREADS[0]._max_workers != workers:
+        _THREADS[:] = [ThreadPoolExecutor(workers, thread_name_prefix="kigras")]
+    grad, inference = torch.is_grad_enabled(), torch.is_inference_mode_enabled()
+
+    def run(chunk):
+        torch.set_num_threads(1)
+        with torch.inference_mode(inference), torch.set_grad_enabled(grad):
+            return fn(chunk)
+
+    try:
+        return list(_THREADS[0].map(run, chunks))
+    finally:
+        torch.set_num_threads(workers)

@@ -11,6 +11,10 @@ from dataclasses import dataclass
 import numpy as np
 import torch
 
+from kigras_sumo.parallel import thread_map
+
+SORT_ROWS = 64  # rows per thread at least: fewer are sorted in one call
+
 
 @dataclass(frozen=True)
 class SamplingConfig:
@@ -49,10 +53,16 @@ def _draw(probs: torch.Tensor, gen: torch.Generator | None) -> torch.Tensor:
 
 def _ascending(probs: torch.Tensor) -> torch.Tensor:
     """Each row's values sorted ascending: numpy's sort on the CPU (13× faster than
-    torch.sort on 512 × 3,969 here), torch's on an accelerator."""
+    torch.sort on 512 × 3,969 here; rows split over torch's threads, numpy's sort releases
+    the GIL), torch's on an accelerator."""
     if probs.device.type != "cpu":
         return probs.sort(dim=-1).values
-    return torch.from_numpy(np.sort(probs.detach().numpy(), axis=-1))
+    rows = probs.detach().numpy()
+    workers = min(torch.get_num_threads(), len(rows) // SORT_ROWS)
+    if workers <= 1:
+        return torch.from_numpy(np.sort(rows, axis=-1))
+    parts = thread_map(lambda r: np.sort(r, axis=-1), np.array_split(rows, workers), workers)
+    return torch.from_numpy(np.concatenate(parts))
 
 
 def nucleus_mask(probs: torch.Tensor, p: float) -> torch.Tensor:

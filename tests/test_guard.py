@@ -211,3 +211,27 @@ def test_of_two_angled_cars_side_by_side_only_the_one_behind_waits():
     b_first = _world([[-1.5, 2.4], [0, 0]], [-0.35, 0], [0, 0])
     gap, _ = leader_ahead(_tokens(b_first), 0.3, GuardConfig())
     assert gap[0] < 1.0
+
+
+def test_a_batch_guarded_on_two_threads_is_guarded_as_in_one_pass():
+    from kigras_sumo.guard import SPLIT_ROWS, guard_rows
+
+    scene = pair_scene(FollowingPair("p", np.zeros(3), np.zeros(3), np.full(3, 50.0),
+                                     np.zeros(3), 4.5, 1.8, 4.5, 1.8))
+    rng = np.random.default_rng(0)
+    n = 2 * SPLIT_ROWS + 7
+    world = _world(np.column_stack([rng.uniform(-100, 300, n), rng.uniform(-4, 4, n)]),
+                   rng.normal(0.0, 0.2, n), rng.uniform(0, 25, n))
+    ts = build_tokens(world, np.arange(n), StaticMap.build(scene.roadmap),
+                      scene.signals[:, 0], np.repeat(scene.routes[[0]], n, 0))
+    logits = torch.randn(n, len(VOCAB), generator=torch.Generator().manual_seed(0))
+    leaders = (rng.uniform(2, 80, n), rng.uniform(0, 20, n))
+    threads = torch.get_num_threads()
+    try:
+        torch.set_num_threads(2)
+        split = guard_logits(logits, ts, GuardConfig(), VOCAB, leaders)
+    finally:
+        torch.set_num_threads(threads)
+    whole = guard_rows(logits, ts, GuardConfig(), VOCAB, leaders)
+    assert torch.equal(split[0], whole[0]) and torch.equal(split[1], whole[1])
+    assert 0 < torch.isinf(whole[0]).float().mean() < 1  # the guard had work to do

@@ -77,12 +77,17 @@ def test_the_last_fusion_layer_computes_the_step_token_only_exactly():
 def test_chunked_inference_encoding_equals_one_pass():
     torch.manual_seed(0)
     model = KigrasModel(ModelConfig(d_model=16, heads=2, fusion_layers=2, temporal_layers=1))
-    model.INFERENCE_CHUNK = 3
+    model.INFERENCE_CHUNK, model.MIN_CHUNK = 3, 1
     b = random_batch(7, 1)
+    threads = torch.get_num_threads()
     with torch.no_grad():
         whole = model._encode(b)
-        chunked = model.encode(b)
-    torch.testing.assert_close(chunked, whole, atol=1e-6, rtol=1e-6)
+        for workers in (1, 2):  # in turn, and side by side on two threads
+            torch.set_num_threads(workers)
+            chunked = model.encode(b)
+            assert torch.get_num_threads() == workers  # restored after the threads' ones
+            torch.testing.assert_close(chunked, whole, atol=1e-6, rtol=1e-6)
+    torch.set_num_threads(threads)
 
 
 def test_padding_slots_nobody_uses_are_trimmed_without_changing_the_scene_tokens(
