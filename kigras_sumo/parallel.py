@@ -10,7 +10,7 @@ from concurrent.futures import ProcessPoolExecutor, ThreadPoolExecutor
 from typing import Any
 
 _SHARED: Any = None
-_THREADS: list[ThreadPoolExecutor] = []  # created on first use, one per process
+_THREADS: dict[int, ThreadPoolExecutor] = {}  # by size, created on first use
 
 
 def _install(value: Any) -> None:
@@ -69,14 +69,16 @@ def thread_map(fn: Callable, chunks: list, workers: int) -> list:
     run torch single-threaded (torch's and numpy's large operations release the GIL): on
     small tensors (64-d tokens, 16-d heads) this scales with the cores where torch's own
     intra-op threads do not. Each thread keeps the caller's grad and inference mode;
-    torch's thread count is ``workers`` again afterwards. Not re-entrant."""
+    torch's thread count is the caller's again afterwards. Not re-entrant."""
     import torch
 
     if workers <= 1 or len(chunks) <= 1:
         return [fn(c) for c in chunks]
-    if not _THREADS or _THREADS[0]._max_workers != workers:
-        _THREADS[:] = [ThreadPoolExecutor(workers, thread_name_prefix="kigras")]
+    pool = _THREADS.get(workers)
+    if pool is None:
+        pool = _THREADS[workers] = ThreadPoolExecutor(workers, thread_name_prefix="kigras")
     grad, inference = torch.is_grad_enabled(), torch.is_inference_mode_enabled()
+    threads = torch.get_num_threads()
 
     def run(chunk):
         torch.set_num_threads(1)
@@ -84,6 +86,6 @@ def thread_map(fn: Callable, chunks: list, workers: int) -> list:
             return fn(chunk)
 
     try:
-        return list(_THREADS[0].map(run, chunks))
+        return list(pool.map(run, chunks))
     finally:
-        torch.set_num_threads(workers)
+        torch.set_num_threads(threads)
