@@ -235,24 +235,23 @@ class KigrasModel(nn.Module):
         return sum(p.numel() for p in self.parameters())
 
     INFERENCE_CHUNK = 64  # step tokens fused at once without grad: stays in the caches
-    MIN_CHUNK = 16  # sequences: below, one pass on all threads beats splitting the batch
 
     def encode(self, b: StepBatch) -> torch.Tensor:
         """Scene tokens (B, T, d) of every step of the batch.
 
-        Without grad and with one step per sequence (a decision), in chunks of at most
-        INFERENCE_CHUNK sequences of similar agent counts (each trimmed to its own
-        busiest), fused side by side on torch's threads, one each
-        (:func:`~kigras_sumo.parallel.thread_map`):
-        the same result as one pass, measured faster on a CPU."""
+        Without grad and with one step per sequence (a decision) and more sequences than
+        INFERENCE_CHUNK per thread, in chunks of INFERENCE_CHUNK sequences of similar
+        agent counts (each trimmed to its own busiest), fused side by side on torch's
+        threads, one each (:func:`~kigras_sumo.parallel.thread_map`): the same result as
+        one pass, measured 10–15 % faster on two cores from 256 sequences on (as fast at
+        128; fewer go in one pass on all threads)."""
         n = b.prev.numel()
-        if torch.is_grad_enabled() or b.prev.shape[1] != 1:
-            return self._encode(b)
         workers = torch.get_num_threads()
-        size = min(self.INFERENCE_CHUNK, -(-n // workers))
-        if size >= n or size < self.MIN_CHUNK:
+        if torch.is_grad_enabled() or b.prev.shape[1] != 1 or \
+                n <= self.INFERENCE_CHUNK * workers:
             return self._encode(b)
         order = b.agent_mask.sum((1, 2)).argsort(stable=True)
+        size = self.INFERENCE_CHUNK
         chunks = [StepBatch(**{k: v[order[lo:lo + size]] for k, v in b.__dict__.items()})
                   for lo in range(0, n, size)]
         return torch.cat(thread_map(self._encode, chunks, workers))[order.argsort()]

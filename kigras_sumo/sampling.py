@@ -13,7 +13,7 @@ import torch
 
 from kigras_sumo.parallel import thread_map
 
-SORT_ROWS = 64  # rows per thread at least: fewer are sorted in one call
+SPLIT_ROWS = 64  # rows per thread at least: fewer are sorted in one call
 
 
 @dataclass(frozen=True)
@@ -53,12 +53,12 @@ def _draw(probs: torch.Tensor, gen: torch.Generator | None) -> torch.Tensor:
 
 def _ascending(probs: torch.Tensor) -> torch.Tensor:
     """Each row's values sorted ascending: numpy's sort on the CPU (13× faster than
-    torch.sort on 512 × 3,969 here; rows split over torch's threads, numpy's sort releases
-    the GIL), torch's on an accelerator."""
+    torch.sort on 512 × 3,969 here; its rows split over torch's threads — numpy's sort
+    releases the GIL, 2× on two cores), torch's on an accelerator."""
     if probs.device.type != "cpu":
         return probs.sort(dim=-1).values
     rows = probs.detach().numpy()
-    workers = min(torch.get_num_threads(), len(rows) // SORT_ROWS)
+    workers = min(torch.get_num_threads(), len(rows) // SPLIT_ROWS)
     if workers <= 1:
         return torch.from_numpy(np.sort(rows, axis=-1))
     parts = thread_map(lambda r: np.sort(r, axis=-1), np.array_split(rows, workers), workers)

@@ -77,7 +77,7 @@ def test_the_last_fusion_layer_computes_the_step_token_only_exactly():
 def test_chunked_inference_encoding_equals_one_pass():
     torch.manual_seed(0)
     model = KigrasModel(ModelConfig(d_model=16, heads=2, fusion_layers=2, temporal_layers=1))
-    model.INFERENCE_CHUNK, model.MIN_CHUNK = 3, 1
+    model.INFERENCE_CHUNK = 3
     b = random_batch(7, 1)
     threads = torch.get_num_threads()
     with torch.no_grad():

@@ -318,3 +318,38 @@ def test_a_learned_car_lets_in_a_sumo_car_that_must_change_into_its_lane():
             return lanes
 
     assert "BC_0" in run(CFG) and "CR2_0" in run(CFG)
+
+
+def test_a_car_released_on_an_internal_lane_that_leads_elsewhere_gets_its_route_back():
+    """At the freeway's diverge SUMO mapped an off-ramp truck onto the junction lane to
+    the main road (its route became SUMO's, BC → CD) and SUMO refuses the demand's route
+    there; put back at the end of the ramp's lane BC_0 with that route it stood for the
+    rest of the hour. The route is restored once SUMO has moved it back onto BC."""
+    from kigras_sumo.sumo.handback import ROUTE_RETRIES, put_back, retry_routes
+
+    with sumo_on("freeway") as (sim, _):
+        sim.route.add("exit", ["BC", "CR2"])
+        sim.vehicle.add("v", "exit", departLane="0", departPos="700", departSpeed="7")
+        sim.simulationStep()
+        sim.vehicle.setSpeedMode("v", 0)
+        sim.vehicle.setLaneChangeMode("v", 0)
+        for x in (1476.0, 1478.5, 1479.5):  # along BC_1's line into the junction
+            sim.vehicle.moveToXY("v", "", -1, x, -14.4, 90.0, keepRoute=2)
+            sim.simulationStep()
+        assert sim.vehicle.getLaneID("v") == ":C_1_0"
+        assert sim.vehicle.getRoute("v") == ("BC", "CD")  # SUMO's, not the demand's
+        state = np.array([1478.19 - 2.5, -16.84, np.radians(-2.6), 7.0])  # BC_0's end
+        assert not put_back(sim, "v", state, ("BC", "CR2"))  # refused on :C_1_0
+        pending = {"v": [("BC", "CR2"), ROUTE_RETRIES]}
+        sim.vehicle.setSpeedMode("v", 31)
+        sim.vehicle.setLaneChangeMode("v", 1621)
+        roads = []
+        for _ in range(300):
+            sim.simulationStep()
+            present = set(sim.vehicle.getIDList())
+            retry_routes(sim, pending, present)
+            if "v" not in present:
+                break  # arrived at the end of its route
+            roads.append(sim.vehicle.getRoadID("v"))
+        assert not pending  # restored (BC_0's end, then the ramp)
+        assert "CR2" in roads  # without the retry: BC → CD at the end of BC_0, standing

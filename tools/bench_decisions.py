@@ -69,8 +69,13 @@ def flops_per_decision(model, cache, args) -> float:
     from torch.utils.flop_counter import FlopCounterMode
 
     _count_cpu_attention()
-    with FlopCounterMode(display=False) as fc:
-        decide(model, cache, *args)
+    threads = torch.get_num_threads()
+    torch.set_num_threads(1)  # the counter sees this thread only: no chunks on others
+    try:
+        with FlopCounterMode(display=False) as fc:
+            decide(model, cache, *args)
+    finally:
+        torch.set_num_threads(threads)
     return fc.get_total_flops() / len(args[1])
 
 

@@ -33,7 +33,13 @@ from kigras_sumo.kvcache import TemporalCache
 from kigras_sumo.rollout import token_batch
 from kigras_sumo.sampling import SamplingConfig, sample
 from kigras_sumo.sumo.guard_inputs import carriageway_fence, sumo_leaders
-from kigras_sumo.sumo.handback import put_back, release_cause, restore_route
+from kigras_sumo.sumo.handback import (
+    ROUTE_RETRIES,
+    put_back,
+    release_cause,
+    restore_route,
+    retry_routes,
+)
 from kigras_sumo.sumo.handoff import conflict_ahead, handoff_distance, may_take_over
 from kigras_sumo.sumo.takeover import Counters, Driven, TakeoverConfig
 from kigras_sumo.sumo.world import lanes_of_route, read_agents, read_signals
@@ -59,6 +65,7 @@ class KigrasController:
         self.driven: dict[str, Driven] = {}
         self.history: dict[str, list[np.ndarray]] = {}
         self.paused: dict[str, str] = {}  # handed to SUMO at a junction → route's last edge
+        self._reroutes: dict[str, list] = {}  # released, route to restore: [route, tries]
         self._need = round(takeover.history_s / DT_MODEL) + 1  # history samples to take over
         self.selected: dict[str, bool] = {}
         self.counters = Counters()
@@ -105,6 +112,7 @@ class KigrasController:
         sim = self.sim
         now, dt = sim.simulation.getTime(), sim.simulation.getDeltaT()
         present = self._select_new()
+        retry_routes(sim, self._reroutes, present)
         for vid in [v for v in self.driven if v not in present]:
             self._forget(vid, "vanished")
         for vid in [v for v in self.history if v not in present]:
@@ -324,9 +332,11 @@ class KigrasController:
     def _restore(self, vid: str, car: Driven, cause: str) -> None:
         try:
             if cause in ("offroad", "lost_lane"):
-                put_back(self.sim, vid, car.state, car.route)
+                restored = put_back(self.sim, vid, car.state, car.route)
             else:
-                restore_route(self.sim, vid, car.route)
+                restored = restore_route(self.sim, vid, car.route)
+            if not restored:  # on a junction's internal lane: once SUMO has moved it on
+                self._reroutes[vid] = [car.route, ROUTE_RETRIES]
         except Exception:  # noqa: BLE001 - e.g. destination unreachable: keep SUMO's route
             pass
         try:

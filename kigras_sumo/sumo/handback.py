@@ -35,26 +35,56 @@ def release_cause(sim, vid: str, lane: str, arrived: bool, width: float,
     return None
 
 
-def restore_route(sim, vid: str, route: tuple[str, ...]) -> None:
+def restore_route(sim, vid: str, route: tuple[str, ...]) -> bool:
     """The demand's ``route`` from where the vehicle is; on an edge off that route
-    (moveToXY may map a vehicle anywhere), a new route to the same destination."""
+    (moveToXY may map a vehicle anywhere), a new route to the same destination. False
+    where neither can be done now: on a junction's internal lane that leads elsewhere
+    (SUMO refuses any route not through it) — retry once SUMO has moved the vehicle on
+    (:func:`retry_routes`)."""
     edge = sim.vehicle.getRoadID(vid)
     if edge in route:
         sim.vehicle.setRoute(vid, list(route[route.index(edge):]))
-    elif edge and not edge.startswith(":"):
+        return True
+    if edge and not edge.startswith(":"):
         sim.vehicle.changeTarget(vid, route[-1])
+        return True
+    return False
 
 
-def put_back(sim, vid: str, state: np.ndarray, route: tuple[str, ...]) -> None:
+ROUTE_RETRIES = 50  # steps a route that could not be restored is tried again
+
+
+def retry_routes(sim, pending: dict[str, list], present: set[str]) -> None:
+    """Try again to restore the routes of ``pending`` (vehicle → [route, tries left]) of
+    vehicles released on a junction's internal lane; drop those restored, gone or out of
+    tries. Measured on the freeway: a truck bound for the off-ramp that SUMO mapped onto
+    the internal lane towards the main road at the diverge was released with SUMO's
+    route to the main road, put back at the end of the off-ramp's lane, and stood there
+    for the rest of the hour — the jam behind it stopped 27 learned cars for good."""
+    for vid in list(pending):
+        route, tries = pending[vid]
+        try:
+            done = vid not in present or restore_route(sim, vid, route)
+        except Exception:  # noqa: BLE001 - e.g. destination unreachable: keep SUMO's route
+            done = True
+        if done or tries <= 1:
+            del pending[vid]
+        else:
+            pending[vid][1] = tries - 1
+
+
+def put_back(sim, vid: str, state: np.ndarray, route: tuple[str, ...]) -> bool:
     """Move a vehicle that left the road onto the nearest place of its route, at its
     speed (a vehicle off every lane would vanish from SUMO on the next step); ``state``:
     its CTRA state (x, y, yaw, v, …), box centre. Where the destination cannot be reached
-    from there, the vehicle goes on along SUMO's route."""
+    from there, the vehicle goes on along SUMO's route. Returns :func:`restore_route`'s
+    answer (False: retry it after the move)."""
     try:
-        restore_route(sim, vid, route)
+        restored = restore_route(sim, vid, route)
     except Exception:  # noqa: BLE001 - e.g. destination unreachable: keep SUMO's route
-        pass
+        restored = True
     front = centre_to_front(state[:2], state[2], sim.vehicle.getLength(vid))
     sim.vehicle.moveToXY(vid, "", -1, float(front[0]), float(front[1]),
                          float(yaw_to_sumo_angle(state[2])), keepRoute=1)
     sim.vehicle.setPreviousSpeed(vid, float(max(state[3], 0.0)))
+    return restored
