@@ -5,9 +5,12 @@
 A decision is what the simulator asks of the model for one vehicle every 0.5 s: build its
 token set from the world, fuse the scene, one cached temporal step, sample an action. The
 script reports decisions/s per batch size, the model's FLOPs per decision (torch's flop
-counter), the fp32 GEMM FLOP/s of this machine measured in the same run, and the ratio of
-the model's achieved FLOP/s to that roofline. ``--guard``: with the safety guard (all its
-token-side rules) between the forward and the sampling, as ``run --guard`` decides.
+counter, taught the CPU attention kernel it does not know, counted on one thread), the fp32
+GEMM FLOP/s of this machine measured in the same run, and the ratio of the model's
+achieved FLOP/s to that roofline. Decisions use torch's threads (``OMP_NUM_THREADS``; the
+encoder's chunks, the guard's rows and the nucleus sort run on them side by side).
+``--guard``: with the safety guard (all its token-side rules) between the forward and the
+sampling, as ``run --guard`` decides.
 """
 
 from __future__ import annotations

@@ -39,7 +39,7 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from bench_kinematics import emit, machine  # noqa: E402
-from trace_releases import _value  # noqa: E402
+from tool_options import set_options  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1]
 STOP_X, LINE_X, RELEASE_S = 500.0, 560.0, 20.0  # blockers' stop, the counting line, its end
@@ -202,7 +202,7 @@ def main() -> int:
     args = ap.parse_args()
     if not 1 <= args.lanes <= 5:
         ap.error("--lanes must be 1 … 5 (edge AB has 5 lanes)")
-    options = {k: _value(v) for k, v in (kv.split("=", 1) for kv in args.set)}
+    options = set_options(args.set)
     result = {}
     for drivers in args.drivers.split(","):
         if drivers not in ("sumo", "learned"):

@@ -29,6 +29,7 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from bench_kinematics import emit, machine  # noqa: E402
+from tool_options import set_options  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1]
 BEFORE_S = (3.0, 2.0, 1.0, 0.5)  # a collision's approach: seconds before it
@@ -146,16 +147,6 @@ def trace(scenario: str, end: float, guard: bool, seed: int, takeover: float,
             "standing_at_end": standing}
 
 
-def _value(text: str):
-    """A --set value: a Python literal (3.0, True, (1, 2)), else the string itself."""
-    import ast
-
-    try:
-        return ast.literal_eval(text)
-    except (ValueError, SyntaxError):
-        return text
-
-
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("scenario", help="a folder of scenarios/")
@@ -173,7 +164,7 @@ def main() -> int:
     ap.add_argument("--set", action="append", default=[], metavar="FIELD=VALUE",
                     help="a GuardConfig or TakeoverConfig field, e.g. lane_end_s=0")
     args = ap.parse_args()
-    options = {k: _value(v) for k, v in (kv.split("=", 1) for kv in args.set)}
+    options = set_options(args.set)
     result = trace(args.scenario, args.end, not args.no_guard, args.seed, args.takeover,
                    tuple(args.sumo_args.split()), options, args.sublane,
                    not args.no_approach)
