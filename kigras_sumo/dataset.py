@@ -7,7 +7,7 @@ step is the real one (``START`` only at a sequence's true start).
 
 from __future__ import annotations
 
-from dataclasses import dataclass, fields
+from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
@@ -44,8 +44,7 @@ class ShardSet:
         shards = [Shard.load(f) for f in files]
         offset = np.cumsum([0] + [s.num_samples for s in shards])
         starts = [s.seq_start[:-1] + o for s, o in zip(shards, offset, strict=False)]
-        tokens = TokenSet(**{f.name: np.concatenate([getattr(s.tokens, f.name) for s in shards])
-                             for f in fields(TokenSet)})
+        tokens = TokenSet.concat([s.tokens for s in shards])
         return ShardSet(tokens, np.concatenate([s.label for s in shards]),
                         np.concatenate([s.prev for s in shards]),
                         np.append(np.concatenate(starts), offset[-1]),

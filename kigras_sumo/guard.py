@@ -34,7 +34,7 @@ run --guard`` turns it on, and the summary says how often it had to intervene.
 
 from __future__ import annotations
 
-from dataclasses import dataclass, fields
+from dataclasses import dataclass
 
 import numpy as np
 import torch
@@ -168,7 +168,7 @@ def guard_logits(logits: torch.Tensor, ts: TokenSet, cfg: GuardConfig,
         return guard_rows(logits, ts, cfg, vocab, leaders, fence)
     take = lambda arrays, r: None if arrays is None else tuple(a[r] for a in arrays)  # noqa: E731
     parts = thread_map(lambda r: guard_rows(
-        logits[r], TokenSet(**{f.name: getattr(ts, f.name)[r] for f in fields(ts)}), cfg,
+        logits[r], ts.rows(r), cfg,
         vocab, take(leaders, r), take(fence, r)),
         np.array_split(np.arange(len(logits)), workers), workers)
     return torch.cat([p[0] for p in parts]), torch.cat([p[1] for p in parts])

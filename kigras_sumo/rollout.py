@@ -153,5 +153,4 @@ def rollout(model: KigrasModel, scene: Scene, static: StaticMap,
 
 def _rep(ts: TokenSet, r: int) -> TokenSet:
     """The token sets (B, …) repeated for R rollouts: (R · B, …), rollout-major."""
-    return TokenSet(**{f: np.concatenate([getattr(ts, f)] * r)
-                       for f in TokenSet.__dataclass_fields__})
+    return TokenSet.concat([ts] * r)

@@ -24,7 +24,7 @@ the vector count, sets the cost of the fusion attention in the model.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, fields
 
 import numpy as np
 
@@ -139,6 +139,16 @@ class TokenSet:
     map_on_route: np.ndarray
     map_mask: np.ndarray
     map_index: np.ndarray
+
+    def rows(self, index) -> TokenSet:
+        """The token sets of the targets ``index`` (slice, ints or bool mask over B)."""
+        return TokenSet(**{f.name: getattr(self, f.name)[index] for f in fields(self)})
+
+    @staticmethod
+    def concat(parts: list[TokenSet]) -> TokenSet:
+        """The targets of ``parts``, one after the other (same slot counts)."""
+        return TokenSet(**{f.name: np.concatenate([getattr(p, f.name) for p in parts])
+                           for f in fields(TokenSet)})
 
 
 def nearest(dist: np.ndarray, k: int) -> tuple[np.ndarray, np.ndarray]:

@@ -121,8 +121,7 @@ def shard_from_scene(scene: Scene, split: str, vocab: ActionVocab = ActionVocab(
     agent, j = np.concatenate(who), np.concatenate(when)
     order = np.lexsort((j, agent))  # sequences: by agent, then time
     agent, j = agent[order], j[order]
-    tokens = TokenSet(**{f.name: np.concatenate([getattr(p, f.name) for p in parts])[order]
-                         for f in fields(TokenSet)})
+    tokens = TokenSet.concat(parts).rows(order)
     k = j - t0k[agent]
     label = labels.tokens[agent, k].astype(np.int32)
     start = len(vocab)
