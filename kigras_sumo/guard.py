@@ -42,7 +42,7 @@ import torch
 from kigras_sumo.actions import ActionVocab
 from kigras_sumo.constants import DT_MODEL
 from kigras_sumo.lane_fence import fence_mask
-from kigras_sumo.parallel import thread_map
+from kigras_sumo.parallel import row_workers, thread_map
 from kigras_sumo.route_guard import curve_speed, off_route
 from kigras_sumo.side_guard import box_shapes, steering_conflicts
 from kigras_sumo.tokens import TokenSet
@@ -163,7 +163,7 @@ def guard_logits(logits: torch.Tensor, ts: TokenSet, cfg: GuardConfig,
     """:func:`guard_rows` (see there) of a batch, its rows split over torch's threads
     (:func:`~kigras_sumo.parallel.thread_map`; each target's rules see only its own
     row: the same result in one pass)."""
-    workers = min(torch.get_num_threads(), len(logits) // SPLIT_ROWS)
+    workers = row_workers(len(logits), SPLIT_ROWS)
     if workers <= 1:
         return guard_rows(logits, ts, cfg, vocab, leaders, fence)
     take = lambda arrays, r: None if arrays is None else tuple(a[r] for a in arrays)  # noqa: E731

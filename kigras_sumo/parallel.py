@@ -64,6 +64,14 @@ def default_workers() -> int:
         return max(1, os.cpu_count() or 1)
 
 
+def row_workers(rows: int, min_rows: int) -> int:
+    """Threads worth splitting ``rows`` rows over: torch's thread count, at most one per
+    ``min_rows`` rows (fewer are one pass; 1 means no split)."""
+    import torch
+
+    return max(1, min(torch.get_num_threads(), rows // min_rows))
+
+
 def thread_map(fn: Callable, chunks: list, workers: int) -> list:
     """``[fn(c) for c in chunks]``, the chunks spread over ``workers`` Python threads that
     run torch single-threaded (torch's and numpy's large operations release the GIL): on

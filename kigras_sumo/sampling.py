@@ -11,7 +11,7 @@ from dataclasses import dataclass
 import numpy as np
 import torch
 
-from kigras_sumo.parallel import thread_map
+from kigras_sumo.parallel import row_workers, thread_map
 
 SPLIT_ROWS = 64  # rows per thread at least: fewer are sorted in one call
 
@@ -58,7 +58,7 @@ def _ascending(probs: torch.Tensor) -> torch.Tensor:
     if probs.device.type != "cpu":
         return probs.sort(dim=-1).values
     rows = probs.detach().numpy()
-    workers = min(torch.get_num_threads(), len(rows) // SPLIT_ROWS)
+    workers = row_workers(len(rows), SPLIT_ROWS)
     if workers <= 1:
         return torch.from_numpy(np.sort(rows, axis=-1))
     parts = thread_map(lambda r: np.sort(r, axis=-1), np.array_split(rows, workers), workers)
