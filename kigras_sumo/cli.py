@@ -98,6 +98,10 @@ def _run_tokenize(args: argparse.Namespace) -> int:
               f"{t['steps']:7d} steps  label error {t['pos_err_mean_m']:.3f} m")
     for e in summary["errors"]:
         print(f"  skipped: {e['error']}")
+    if s["interrupted"]:
+        print(f"interrupted at {s['simulated_s']:.0f} s: the summary covers what was "
+              f"simulated; wrote {args.out / 'summary.json'}", file=sys.stderr)
+        return 130
     print(f"wrote {args.out / 'summary.json'}")
     return 0
 
@@ -296,6 +300,10 @@ def _run_run(args: argparse.Namespace) -> int:
         print(f"guard: intervened in {s['guarded_decisions']} of {s['decisions']} decisions")
     print(f"releases {s['releases']}; route completion "
           f"{'n/a' if done is None else f'{100 * done:.0f} %'} of finished takeovers")
+    if s["interrupted"]:
+        print(f"interrupted at {s['simulated_s']:.0f} s: the summary covers what was "
+              f"simulated; wrote {args.out / 'summary.json'}", file=sys.stderr)
+        return 130
     print(f"wrote {args.out / 'summary.json'}")
     return 0
 
@@ -348,7 +356,7 @@ def main(argv: list[str] | None = None) -> int:
         print(f"kigras-sumo: error: {e}", file=sys.stderr)
         return 2
     except KeyboardInterrupt:
-        print("kigras-sumo: interrupted; nothing was written", file=sys.stderr)
+        print("kigras-sumo: interrupted", file=sys.stderr)
         return 130
 
 

@@ -126,6 +126,32 @@ def test_run_command_writes_outputs_and_summary(tmp_path):
     assert json.loads((whole / "summary.json").read_text())["sublane_m"] is None  # … or not
 
 
+def test_a_ctrl_c_stops_the_run_after_its_step_and_the_summary_is_still_written(tmp_path):
+    """A real SIGINT in the middle of the run: no exception, SUMO closed, the summary of
+    what was simulated (and tripinfo) written; a second Ctrl-C would interrupt."""
+    import json
+    import os
+    import signal
+
+    from kigras_sumo.sumo.controller import TakeoverConfig
+    from kigras_sumo.sumo.run import run
+
+    clock = {"t": 0.0}
+
+    def progress(dt: float) -> None:
+        clock["t"] += dt
+        if abs(clock["t"] - 8.0) < 1e-6:
+            os.kill(os.getpid(), signal.SIGINT)
+
+    before = signal.getsignal(signal.SIGINT)
+    s = run(SCENARIO, tmp_path, _model(), TakeoverConfig(fraction=0.5), end=30.0,
+            progress=progress, fcd=False)
+    assert s["interrupted"] and s["simulated_s"] == pytest.approx(8.0)
+    assert json.loads((tmp_path / "summary.json").read_text())["interrupted"]
+    assert (tmp_path / "tripinfo.xml").exists() and s["vehicles_driven"] > 0
+    assert signal.getsignal(signal.SIGINT) is before  # the caller's handler is back
+
+
 def test_every_registered_scenario_runs_for_a_minute(sim):
     from kigras_sumo import scenarios
     from kigras_sumo.data.sumo_network import read_network

@@ -11,8 +11,11 @@ takes over the selected vehicles; ``DIR/summary.json`` reports what happened.
 from __future__ import annotations
 
 import json
+import signal
+import threading
 import time
-from collections.abc import Callable
+from collections.abc import Callable, Iterator
+from contextlib import contextmanager
 from dataclasses import asdict
 from pathlib import Path
 
@@ -52,12 +55,40 @@ def run_command(cfg: Path, out: Path, seed: int, end: float | None, gui: bool,
     return cmd + (["--end", str(end)] if end is not None else [])
 
 
+class StopRequest:
+    """Set by the first Ctrl-C of a run: the loop stops after the step it is in."""
+
+    requested = False
+
+    def __call__(self, signum, frame) -> None:
+        self.requested = True
+        signal.signal(signal.SIGINT, signal.default_int_handler)  # a second one interrupts
+
+
+@contextmanager
+def stop_on_interrupt() -> Iterator[StopRequest]:
+    """While inside, the first SIGINT asks for a clean stop instead of raising mid-step
+    (inside SUMO's step or the listener, where an exception would leave no summary).
+    Off the main thread signals cannot be caught: the request then never comes."""
+    stop = StopRequest()
+    if threading.current_thread() is not threading.main_thread():
+        yield stop
+        return
+    previous = signal.signal(signal.SIGINT, stop)
+    try:
+        yield stop
+    finally:
+        signal.signal(signal.SIGINT, previous)
+
+
 def run(cfg: Path, out: Path, model, takeover: TakeoverConfig, end: float | None = None,
         gui: bool = False, progress: Callable[[float], None] | None = None,
         sampling: SamplingConfig = SamplingConfig(), fcd: bool = True,
         guard: GuardConfig | None = None, sublane: float | None = SUBLANE_M) -> dict:
     """Run the scenario to ``end`` (or its own end); returns (and writes) the summary.
-    ``sublane``: SUMO's lateral resolution, m (None: whole lanes)."""
+    ``sublane``: SUMO's lateral resolution, m (None: whole lanes). A Ctrl-C stops the run
+    after the current step; the summary of what was simulated is still written (with
+    ``"interrupted": true``) along with SUMO's outputs."""
     import libsumo as sim
 
     out.mkdir(parents=True, exist_ok=True)
@@ -70,12 +101,13 @@ def run(cfg: Path, out: Path, model, takeover: TakeoverConfig, end: float | None
     stats = RunStats()
     start = time.perf_counter()
     try:
-        while sim.simulation.getMinExpectedNumber() > 0 and (
-                end is None or sim.simulation.getTime() < end - 1e-9):
-            sim.simulationStep()
-            stats.update(sim, ctl)
-            if progress is not None:
-                progress(sim.simulation.getDeltaT())
+        with stop_on_interrupt() as stop:
+            while not stop.requested and sim.simulation.getMinExpectedNumber() > 0 and (
+                    end is None or sim.simulation.getTime() < end - 1e-9):
+                sim.simulationStep()
+                stats.update(sim, ctl)
+                if progress is not None:
+                    progress(sim.simulation.getDeltaT())
         simulated = sim.simulation.getTime()
         ctl.detach()
     finally:
@@ -83,15 +115,22 @@ def run(cfg: Path, out: Path, model, takeover: TakeoverConfig, end: float | None
     wall = time.perf_counter() - start
     summary = {"scenario": str(cfg), "simulated_s": simulated, "wall_s": wall,
                "real_time_factor": simulated / wall if wall > 0 else None,
-               "vehicles_driven": ctl.counters.driven, "takeovers": ctl.counters.takeovers,
-               "junction_handoffs": ctl.counters.handoffs, "decisions": ctl.counters.decisions,
-               "decisions_per_s": ctl.counters.decisions / wall if wall > 0 else None,
-               "releases": dict(ctl.counters.releases), "controller_errors": ctl.counters.errors,
+               "interrupted": stop.requested, **_counts(ctl, wall),
                **stats.summary(ctl.counters.releases),
                "trips": trip_summary(out / "tripinfo.xml", ctl.counters.route_m),
-               "guard": asdict(guard) if guard else None, "guarded_decisions": ctl.counters.guarded,
+               "guard": asdict(guard) if guard else None,
                "takeover": asdict(takeover), "sampling": asdict(sampling),
                "sublane_m": sublane or None}
     with atomic_write(out / "summary.json", "w") as f:
         json.dump(summary, f, indent=2)
     return summary
+
+
+def _counts(ctl: KigrasController, wall: float) -> dict:
+    """The controller's counters for the summary (decisions per wall-clock second)."""
+    c = ctl.counters
+    return {"vehicles_driven": c.driven, "takeovers": c.takeovers,
+            "junction_handoffs": c.handoffs, "decisions": c.decisions,
+            "decisions_per_s": c.decisions / wall if wall > 0 else None,
+            "releases": dict(c.releases), "controller_errors": c.errors,
+            "guarded_decisions": c.guarded}
