@@ -98,10 +98,6 @@ def _run_tokenize(args: argparse.Namespace) -> int:
               f"{t['steps']:7d} steps  label error {t['pos_err_mean_m']:.3f} m")
     for e in summary["errors"]:
         print(f"  skipped: {e['error']}")
-    if s["interrupted"]:
-        print(f"interrupted at {s['simulated_s']:.0f} s: the summary covers what was "
-              f"simulated; wrote {args.out / 'summary.json'}", file=sys.stderr)
-        return 130
     print(f"wrote {args.out / 'summary.json'}")
     return 0
 

@@ -155,7 +155,8 @@ def test_a_ctrl_c_stops_the_run_after_its_step_and_the_summary_is_still_written(
 def test_every_registered_scenario_runs_for_a_minute(sim):
     from kigras_sumo import scenarios
     from kigras_sumo.data.sumo_network import read_network
-    from kigras_sumo.sumo.controller import KigrasController, TakeoverConfig, add_listener
+    from kigras_sumo.sumo.controller import KigrasController, TakeoverConfig
+    from kigras_sumo.sumo.listener import add_listener
     from kigras_sumo.sumo.record import network_of
 
     assert scenarios.names() == ["arterial", "freeway", "grid3x3", "intersection", "roundabout"]

@@ -66,7 +66,8 @@ def run_once(cfg: Path, net, model, driven: int | None, warmup: float, window: f
     """One libsumo run: warm up, attach (unless ``driven`` is None), time the window."""
     import libsumo as sim
 
-    from kigras_sumo.sumo.controller import KigrasController, TakeoverConfig, add_listener
+    from kigras_sumo.sumo.controller import KigrasController, TakeoverConfig
+    from kigras_sumo.sumo.listener import add_listener
     from kigras_sumo.sumo.run import COLLISIONS, sublane_args
 
     sim.start(["sumo", "-c", str(cfg), "--seed", "0", *COLLISIONS, *sublane_args(sublane)])

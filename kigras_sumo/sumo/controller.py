@@ -41,6 +41,7 @@ from kigras_sumo.sumo.handback import (
     retry_routes,
 )
 from kigras_sumo.sumo.handoff import conflict_ahead, handoff_distance, may_take_over
+from kigras_sumo.sumo.listener import add_listener
 from kigras_sumo.sumo.takeover import Counters, Driven, TakeoverConfig
 from kigras_sumo.sumo.world import lanes_of_route, read_agents, read_signals
 from kigras_sumo.tokens import StaticMap, build_tokens
@@ -393,28 +394,3 @@ def attach(sim, model=None, net: SumoNetwork | str | None = None,
     controller = KigrasController(sim, model, net, TakeoverConfig(**takeover), sampling, guard)
     add_listener(sim, controller)
     return controller
-
-
-_ALIVE: list = []  # (listener, controller) pairs SUMO may still call
-
-
-def add_listener(sim, controller: KigrasController) -> None:
-    """Register the controller's step listener with SUMO and keep the listener object
-    alive until SUMO has dropped it: SUMO holds only a raw pointer, and libsumo keeps
-    listeners across close() and start() — a listener freed before its next call (say,
-    its controller went out of scope after the run) crashes the next simulation."""
-    _ALIVE[:] = [(lis, ctl) for lis, ctl in _ALIVE if not ctl.dropped]
-    listener = _listener(sim, controller)
-    controller.listener_id = sim.addStepListener(listener)
-    _ALIVE.append((listener, controller))
-
-
-def _listener(sim, controller: KigrasController):
-    """A StepListener of the simulator's own class delegating to the controller."""
-    base = sim.StepListener
-
-    class _Listener(base):
-        def step(self, t=0):
-            return controller.step(t)
-
-    return _Listener()

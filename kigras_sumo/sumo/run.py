@@ -24,7 +24,8 @@ from kigras_sumo.constants import DT_LOG
 from kigras_sumo.data.sumo_network import read_network
 from kigras_sumo.guard import GuardConfig
 from kigras_sumo.sampling import SamplingConfig
-from kigras_sumo.sumo.controller import KigrasController, TakeoverConfig, add_listener
+from kigras_sumo.sumo.controller import KigrasController, TakeoverConfig
+from kigras_sumo.sumo.listener import add_listener
 from kigras_sumo.sumo.record import network_of
 from kigras_sumo.sumo.stats import RunStats, trip_summary
 
