@@ -152,7 +152,11 @@ def safe_speed(gap: np.ndarray, v_lead: np.ndarray, cfg: GuardConfig) -> np.ndar
     return np.where(np.isfinite(gap), v, np.inf)
 
 
-SPLIT_ROWS = 64  # targets per thread at least: smaller batches are guarded in one pass
+BLOCK_ROWS = 64  # targets per pass: the rules' (block, yaw rates, boxes or segments, steps)
+# tensors stay in the caches, and each block pads to its own most boxes / route segments
+# (measured on 386 SUMO city cars, one thread, with route keeping in blocks of 32: the guard
+# 280 → 211 ms in blocks of 64, 235 ms in blocks of 32 — a block costs some fixed work)
+SPLIT_ROWS = 64  # targets per thread at least: smaller batches run on one thread
 
 
 def guard_logits(logits: torch.Tensor, ts: TokenSet, cfg: GuardConfig,
@@ -160,17 +164,17 @@ def guard_logits(logits: torch.Tensor, ts: TokenSet, cfg: GuardConfig,
                  leaders: tuple[np.ndarray, np.ndarray] | None = None,
                  fence: tuple[np.ndarray, ...] | None = None
                  ) -> tuple[torch.Tensor, torch.Tensor]:
-    """:func:`guard_rows` (see there) of a batch, its rows split over torch's threads
-    (:func:`~kigras_sumo.parallel.thread_map`; each target's rules see only its own
-    row: the same result in one pass)."""
-    workers = row_workers(len(logits), SPLIT_ROWS)
-    if workers <= 1:
+    """:func:`guard_rows` (see there) of a batch, BLOCK_ROWS targets at a time, the blocks
+    spread over torch's threads (:func:`~kigras_sumo.parallel.thread_map`; each target's
+    rules see only its own row: the same result as one pass)."""
+    n = len(logits)
+    if n <= BLOCK_ROWS:
         return guard_rows(logits, ts, cfg, vocab, leaders, fence)
     take = lambda arrays, r: None if arrays is None else tuple(a[r] for a in arrays)  # noqa: E731
+    blocks = [slice(i, i + BLOCK_ROWS) for i in range(0, n, BLOCK_ROWS)]
     parts = thread_map(lambda r: guard_rows(
-        logits[r], ts.rows(r), cfg,
-        vocab, take(leaders, r), take(fence, r)),
-        np.array_split(np.arange(len(logits)), workers), workers)
+        logits[r], ts.rows(r), cfg, vocab, take(leaders, r), take(fence, r)),
+        blocks, row_workers(n, SPLIT_ROWS))
     return torch.cat([p[0] for p in parts]), torch.cat([p[1] for p in parts])
 
 

@@ -235,3 +235,20 @@ def test_a_batch_guarded_on_two_threads_is_guarded_as_in_one_pass():
     whole = guard_rows(logits, ts, GuardConfig(), VOCAB, leaders)
     assert torch.equal(split[0], whole[0]) and torch.equal(split[1], whole[1])
     assert 0 < torch.isinf(whole[0]).float().mean() < 1  # the guard had work to do
+
+
+def test_route_keeping_in_blocks_of_targets_equals_one_pass():
+    from kigras_sumo.route_guard import ROW_BLOCK, _violation, route_violation
+
+    scene = pair_scene(FollowingPair("p", np.zeros(3), np.zeros(3), np.full(3, 50.0),
+                                     np.zeros(3), 4.5, 1.8, 4.5, 1.8))
+    rng = np.random.default_rng(1)
+    n = 2 * ROW_BLOCK + 5
+    world = _world(np.column_stack([rng.uniform(-100, 300, n), rng.uniform(-4, 4, n)]),
+                   rng.normal(0.0, 0.3, n), rng.uniform(0, 25, n))
+    ts = build_tokens(world, np.arange(n), StaticMap.build(scene.roadmap),
+                      scene.signals[:, 0], np.repeat(scene.routes[[0]], n, 0))
+    args = (VOCAB.yaw_rate_values, 1.6, 30.0, 1.5)
+    blocks, whole = route_violation(ts, *args), _violation(ts, *args)
+    assert torch.equal(blocks[0], whole[0]) and torch.equal(blocks[1], whole[1])
+    assert (whole[0] > 0).any() and (whole[0] == 0).any()  # some yaw rates leave the route
