@@ -305,8 +305,9 @@ def _turning_on_the_spot(v: np.ndarray, cfg: GuardConfig, vocab: ActionVocab,
     while standing and blocked the lane beside)."""
     if not cfg.min_turn_radius_m:
         return torch.zeros(len(v), len(vocab), dtype=torch.bool, device=device)
-    a = np.repeat(vocab.accel_values, vocab.num_yaw_rate)  # (A,) per action id
-    w = np.tile(np.abs(vocab.yaw_rate_values), vocab.num_accel)
-    fastest = np.maximum(v[:, None], v[:, None] + a[None] * DT_MODEL).clip(min=0.0)
+    a = vocab.accel_values  # action id = accel index · num_yaw_rate + yaw-rate index
+    fastest = np.maximum(v[:, None], v[:, None] + a[None] * DT_MODEL).clip(min=0.0)  # (B, Na)
     half_bin = 0.5 * (vocab.yaw_rate_max - vocab.yaw_rate_min) / (vocab.num_yaw_rate - 1)
-    return torch.as_tensor(w[None] > fastest / cfg.min_turn_radius_m + half_bin, device=device)
+    limit = fastest / cfg.min_turn_radius_m + half_bin
+    turn = np.abs(vocab.yaw_rate_values)[None, None] > limit[..., None]  # (B, Na, Nw)
+    return torch.as_tensor(turn.reshape(len(v), -1), device=device)
