@@ -15,18 +15,18 @@ ROOT = Path(__file__).resolve().parents[1]
 
 
 @contextmanager
-def sumo_on(network: str):
+def sumo_on(network: str, *extra: str):
     """libsumo running ``networks/<network>/<network>.net.xml`` (0.1 s steps, collisions
-    checked as ``kigras-sumo run`` does); yields (sim, controllers): controllers appended
-    there are detached before the close — libsumo keeps listeners across close() and
-    start()."""
+    checked as ``kigras-sumo run`` does, ``extra`` SUMO options); yields (sim,
+    controllers): controllers appended there are detached before the close — libsumo keeps
+    listeners across close() and start()."""
     import libsumo as sim
 
     from kigras_sumo.sumo.run import COLLISIONS
 
     sim.start(["sumo", "-n", str(ROOT / f"networks/{network}/{network}.net.xml"),
                "--step-length", "0.1", "--no-step-log", "true", "--no-warnings", "true",
-               *COLLISIONS])
+               *COLLISIONS, *extra])
     controllers: list = []
     try:
         yield sim, controllers

@@ -173,6 +173,35 @@ def test_signals_that_say_stop_are_stopped_leaders_in_sumo():
     assert np.isinf(_stop_line([], 15.0, 4.5))
 
 
+def test_a_sumo_leader_whose_centre_is_behind_is_no_leader():
+    """SUMO lists a car overlapping a truck's back as the truck's leader (gap −14 m) while
+    the car's tokens have the truck ahead: with both rules, each waited for the other."""
+    from sumo_helpers import sumo_on
+
+    from kigras_sumo.sumo.world import lane_leaders, read_agents
+
+    with sumo_on("freeway", "--lateral-resolution", "0.8") as (sim, _):
+        sim.route.add("r", ["AB", "BC", "CD"])
+        sim.vehicletype.copy("DEFAULT_VEHTYPE", "truck")
+        sim.vehicletype.setLength("truck", 12.0)
+        sim.vehicle.add("car", "r", departLane="0", departPos="600", departSpeed="0")
+        sim.vehicle.add("truck", "r", typeID="truck", departLane="1", departPos="606",
+                        departSpeed="0")
+        sim.vehicle.add("ahead", "r", departLane="0", departPos="660", departSpeed="0")
+        sim.simulationStep()
+        x, y = sim.vehicle.getPosition("car")
+        for _ in range(3):  # the truck's front 6.6 m ahead of the car's, in its lane
+            sim.vehicle.moveToXY("car", "", -1, x, y, 90.0, keepRoute=2)
+            sim.vehicle.moveToXY("truck", "", -1, x + 6.6, y, 90.0, keepRoute=2)
+            sim.simulationStep()
+        assert sim.vehicle.getLeader("truck", 200.0)[0] == "car"  # SUMO's view
+        live = read_agents(sim, {})
+        index = {v: i for i, v in enumerate(live.ids)}
+        gap, _ = lane_leaders(sim, ["truck", "car"], live.world, index)
+        assert 35.0 < gap[0] < 50.0  # the truck follows the car ahead, not the one behind
+        assert 40.0 < gap[1] < 60.0  # the car's own leader is untouched
+
+
 def test_the_guard_in_sumo_waits_at_a_red_light():
     import libsumo as sim
 

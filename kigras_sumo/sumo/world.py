@@ -111,13 +111,14 @@ def lane_leaders(sim, vids: list[str], world: WorldState, index: dict[str, int],
     (:mod:`kigras_sumo.sumo.right_of_way`)."""
     gap, speed = np.full(len(vids), np.inf), np.zeros(len(vids))
     speed_of = speed_lookup(world, index)
+    length_of = lambda vid: (float(world.length[index[vid]]) if vid in index  # noqa: E731
+                             else sim.vehicle.getLength(vid))
     learned = set(vids)
     for k, v in enumerate(vids):
         try:
-            got = sim.vehicle.getLeader(v, lookahead_m)
-            if got and got[0]:
-                gap[k] = max(got[1] + sim.vehicle.getMinGap(v), 0.0)
-                speed[k] = speed_of(got[0])
+            leader, bumper = _leader(sim, v, lookahead_m, length_of)
+            if leader is not None:
+                gap[k], speed[k] = max(bumper, 0.0), speed_of(leader)
             v_own = speed_of(v)
             stop = min(_stop_line(sim.vehicle.getNextTLS(v), v_own, decel),
                        sumo_give_way_line(sim, v, v_own, speed_of),
@@ -130,6 +131,27 @@ def lane_leaders(sim, vids: list[str], world: WorldState, index: dict[str, int],
         except Exception:  # noqa: BLE001 - no lane leader known for this one
             continue
     return gap, speed
+
+
+def _leader(sim, vid: str, lookahead_m: float, length_of: Callable[[str], float]
+            ) -> tuple[str | None, float]:
+    """SUMO's leader of ``vid`` and the gap to it (m, its back to our front), or (None,
+    inf). A leader whose centre is behind ours (it overlaps our back) is no leader — the
+    guard's rule in the tokens too (:func:`kigras_sumo.guard.leader_ahead`) —, its own
+    leader is. Measured on the freeway (seed 0, 2,268 s): a 12 m truck that had changed
+    into the lane of a 4.6 m car beside it had that car as SUMO's leader at −11 m, while
+    the car's tokens had the truck ahead; each stood for the other for 120 s, until both
+    were released ``stuck``, and the queue behind them broke the hour down."""
+    got = sim.vehicle.getLeader(vid, lookahead_m)
+    if not got or not got[0]:
+        return None, np.inf
+    first, bumper = got[0], got[1] + sim.vehicle.getMinGap(vid)
+    if bumper + 0.5 * (length_of(vid) + length_of(first)) > 0.0:
+        return first, bumper
+    nxt = sim.vehicle.getLeader(first, lookahead_m)
+    if not nxt or not nxt[0] or nxt[0] == vid:
+        return None, np.inf
+    return nxt[0], bumper + length_of(first) + nxt[1] + sim.vehicle.getMinGap(first)
 
 
 MERGE_REACH_M = 30.0  # SUMO's drivers changing into a learned car's lane, let in within this
