@@ -242,17 +242,23 @@ def test_of_two_angled_cars_side_by_side_only_the_one_behind_waits():
     assert gap[0] < 1.0
 
 
+def _crowd(n: int, rng: np.random.Generator, yaw_sd: float):
+    """Token sets of n cars scattered over the pair scene's road (headings ~ N(0, yaw_sd)
+    rad, 0–25 m/s), all on its route."""
+    scene = pair_scene(FollowingPair("p", np.zeros(3), np.zeros(3), np.full(3, 50.0),
+                                     np.zeros(3), 4.5, 1.8, 4.5, 1.8))
+    world = _world(np.column_stack([rng.uniform(-100, 300, n), rng.uniform(-4, 4, n)]),
+                   rng.normal(0.0, yaw_sd, n), rng.uniform(0, 25, n))
+    return build_tokens(world, np.arange(n), StaticMap.build(scene.roadmap),
+                        scene.signals[:, 0], np.repeat(scene.routes[[0]], n, 0))
+
+
 def test_a_batch_guarded_on_two_threads_is_guarded_as_in_one_pass():
     from kigras_sumo.guard import SPLIT_ROWS, guard_rows
 
-    scene = pair_scene(FollowingPair("p", np.zeros(3), np.zeros(3), np.full(3, 50.0),
-                                     np.zeros(3), 4.5, 1.8, 4.5, 1.8))
     rng = np.random.default_rng(0)
     n = 2 * SPLIT_ROWS + 7
-    world = _world(np.column_stack([rng.uniform(-100, 300, n), rng.uniform(-4, 4, n)]),
-                   rng.normal(0.0, 0.2, n), rng.uniform(0, 25, n))
-    ts = build_tokens(world, np.arange(n), StaticMap.build(scene.roadmap),
-                      scene.signals[:, 0], np.repeat(scene.routes[[0]], n, 0))
+    ts = _crowd(n, rng, 0.2)
     logits = torch.randn(n, len(VOCAB), generator=torch.Generator().manual_seed(0))
     leaders = (rng.uniform(2, 80, n), rng.uniform(0, 20, n))
     threads = torch.get_num_threads()
@@ -269,14 +275,7 @@ def test_a_batch_guarded_on_two_threads_is_guarded_as_in_one_pass():
 def test_route_keeping_in_blocks_of_targets_equals_one_pass():
     from kigras_sumo.route_guard import ROW_BLOCK, _violation, route_violation
 
-    scene = pair_scene(FollowingPair("p", np.zeros(3), np.zeros(3), np.full(3, 50.0),
-                                     np.zeros(3), 4.5, 1.8, 4.5, 1.8))
-    rng = np.random.default_rng(1)
-    n = 2 * ROW_BLOCK + 5
-    world = _world(np.column_stack([rng.uniform(-100, 300, n), rng.uniform(-4, 4, n)]),
-                   rng.normal(0.0, 0.3, n), rng.uniform(0, 25, n))
-    ts = build_tokens(world, np.arange(n), StaticMap.build(scene.roadmap),
-                      scene.signals[:, 0], np.repeat(scene.routes[[0]], n, 0))
+    ts = _crowd(2 * ROW_BLOCK + 5, np.random.default_rng(1), 0.3)
     args = (VOCAB.yaw_rate_values, 1.6, 30.0, 1.5)
     blocks, whole = route_violation(ts, *args), _violation(ts, *args)
     assert torch.equal(blocks[0], whole[0]) and torch.equal(blocks[1], whole[1])
