@@ -113,13 +113,14 @@ def _compact(keep: torch.Tensor) -> Callable[[torch.Tensor], torch.Tensor]:
 def _gap_acceptance(points: torch.Tensor, heads: torch.Tensor, speed: np.ndarray,
                     ego_size: tuple[torch.Tensor, torch.Tensor], others: tuple[torch.Tensor, ...],
                     ahead: torch.Tensor, behind: torch.Tensor, margin_m: float) -> torch.Tensor:
-    """(B, J) bool: yaw rates whose arc (centres ``points`` (B, J, K, 2), headings ``heads``
-    (B, J, K)) puts the target, within a box's width, in front of one coming from behind
-    (``behind`` (B, N)) so close that it would have to brake harder than B_SAFE, or
-    closer than MIN_GAP_M (MOBIL's safety criterion); or behind one ahead (``ahead``)
-    closer than MIN_GAP_M + DT_MODEL · its speed, or so close that the target would have
-    to brake harder than B_SAFE. Others: (centre, velocity (B, N, 2), length, width
-    (B, N)) at constant velocity. Only the boxes beside are computed with."""
+    """(B, J) int, per yaw rate the (box, checkpoint) pairs at which its arc (centres
+    ``points`` (B, J, K, 2), headings ``heads`` (B, J, K)) puts the target, within a
+    box's width, in front of one coming from behind (``behind`` (B, N)) so close that it
+    would have to brake harder than B_SAFE, or closer than MIN_GAP_M (MOBIL's safety
+    criterion); or behind one ahead (``ahead``) closer than MIN_GAP_M + DT_MODEL · its
+    speed, or so close that the target would have to brake harder than B_SAFE. Others:
+    (centre, velocity (B, N, 2), length, width (B, N)) at constant velocity. Only the
+    boxes beside are computed with."""
     take = _compact(ahead | behind)  # the boxes beside only
     centre, vel, length, width = (take(x) for x in others)
     sign = take(ahead.float()) - take(behind.float())  # +1 ahead, −1 behind, 0 neither
@@ -137,7 +138,7 @@ def _gap_acceptance(points: torch.Tensor, heads: torch.Tensor, speed: np.ndarray
     need = dv * dv / (2.0 * (gap - MIN_GAP_M).clamp_min(0.1))
     close = gap < MIN_GAP_M + (s > 0) * DT_MODEL * v
     hit = (dy.abs() < side) & ~passed & (close | (need > B_SAFE)) & (s != 0)
-    return hit.any(-1).any(-1)
+    return hit.sum((-1, -2))
 
 
 def steering_conflicts(ts: TokenSet, yaw_rates: np.ndarray, margin_m: float,
@@ -147,7 +148,11 @@ def steering_conflicts(ts: TokenSet, yaw_rates: np.ndarray, margin_m: float,
     beside it, within FOLLOWER_S (:func:`_gap_acceptance`). A box ahead that
     going straight meets too masks nothing (braking's business); the gap acceptance of
     the ones beside masks straight on too, so that a car already angled across the lane
-    line steers back. ``shapes``: :func:`box_shapes` of ``ts`` if already computed."""
+    line steers back. Where every yaw rate conflicts (a car already too close beside),
+    those with the fewest conflicts — (box, checkpoint) pairs — stay open: steering away
+    from it, not any yaw rate at all, as when the rule gave up (measured on the freeway:
+    most collisions with SUMO's cars were learned cars drifting into the next lane 5–10 m
+    in front of a faster car). ``shapes``: :func:`box_shapes` of ``ts`` if computed."""
     centre, heading, length, width = (torch.as_tensor(a, dtype=torch.float32)
                                       for a in shapes or box_shapes(ts))
     speed = np.maximum(ts.agent_velocity[:, 0, 0].astype(np.float64), 0.0)
@@ -167,16 +172,17 @@ def steering_conflicts(ts: TokenSet, yaw_rates: np.ndarray, margin_m: float,
     met = _meetings(points, heads, speed, (length[:, 0], width[:, 0]),
                     (c, vel, pick(heading), pick(length), w_o), valid, rear,
                     int(np.abs(yaw_rates).argmin()), margin_m)
-    return met | gap_kept
+    count = met + gap_kept  # (B, J) conflicts per yaw rate
+    return count > count.min(-1, keepdim=True).values
 
 
 def _meetings(points: torch.Tensor, heads: torch.Tensor, speed: np.ndarray,
               ego_size: tuple[torch.Tensor, torch.Tensor], others: tuple[torch.Tensor, ...],
               valid: torch.Tensor, rear: torch.Tensor, straight: int, margin_m: float
               ) -> torch.Tensor:
-    """(B, J) bool: yaw rates whose arc (``points`` (B, J, K, 2), ``heads`` (B, J, K),
-    the first CHECK_S of it) brings a circle of the target within ``margin_m`` of a
-    circle of another box (centre, velocity (B, N, 2), heading, length, width (B, N), at
+    """(B, J) int, per yaw rate the boxes its arc (``points`` (B, J, K, 2), ``heads``
+    (B, J, K), the first CHECK_S of it) brings a circle of the target within ``margin_m``
+    of a circle of another box (centre, velocity (B, N, 2), heading, length, width (B, N), at
     constant velocity) — unless going straight (yaw rate index ``straight``) meets it too
     and it is not coming from behind beside (``rear``): braking's business. Only the
     boxes that could be met within CHECK_S at all are computed with."""
@@ -210,4 +216,4 @@ def _meetings(points: torch.Tensor, heads: torch.Tensor, speed: np.ndarray,
         hit |= (d2 < (reach * reach)[:, None]).reshape(e.shape[0], -1, 3, n, 3).any(4).any(2)
     hit &= could[:, None, :]
     ahead = hit[:, [straight]] & ~rear[:, None]  # in the way of going straight: braking's
-    return (hit & ~ahead).any(-1)
+    return (hit & ~ahead).sum(-1)

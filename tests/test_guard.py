@@ -280,3 +280,20 @@ def test_route_keeping_in_blocks_of_targets_equals_one_pass():
     blocks, whole = route_violation(ts, *args), _violation(ts, *args)
     assert torch.equal(blocks[0], whole[0]) and torch.equal(blocks[1], whole[1])
     assert (whole[0] > 0).any() and (whole[0] == 0).any()  # some yaw rates leave the route
+
+
+def test_near_a_diverge_the_lanes_two_changes_from_the_route_are_off_it():
+    from sumo_helpers import sumo_on
+
+    from kigras_sumo.sumo.world import strategic_off
+
+    with sumo_on("freeway") as (sim, _):
+        sim.route.add("exit", ["AB", "BC", "CR2"])  # only BC_0 leads to the off-ramp CR2
+        sim.vehicle.add("early", "exit", departLane="0", departPos="10", departSpeed="20")
+        sim.vehicle.add("late", "exit", departLane="0", departPos="10", departSpeed="20")
+        sim.simulationStep()
+        sim.vehicle.moveTo("early", "BC_3", 100.0)  # 656 m of BC left
+        sim.vehicle.moveTo("late", "BC_3", 500.0)  # 256 m left
+        sim.simulationStep()
+        assert strategic_off(sim, "early", 150.0) == ["BC_5"]  # 5 changes · 150 m > 656 m
+        assert strategic_off(sim, "late", 150.0) == ["BC_2", "BC_3", "BC_4", "BC_5"]

@@ -89,3 +89,13 @@ def test_route_keeping_leaves_checkpoints_beyond_the_route_known_ahead_unchecked
     assert viol[0, STRAIGHT] == 0.0  # at 20 m/s it passes the last piece in 0.75 s
     assert (viol[0, (np.abs(W) > 0.45) & (np.abs(W) < 0.6)] > 0).all()  # leaving the lane
     # before the last piece (at the 0.5 s checkpoint) still counts
+
+
+def test_squeezed_between_two_faster_cars_the_least_conflicting_yaw_rates_stay_open():
+    """Every yaw rate conflicts with one of them; the rule keeps those with the fewest
+    conflicts (parallel to the lane) instead of giving up and leaving all open."""
+    both = [(-3.0, 2.3, 0.0, 24.0), (-3.0, -2.3, 0.0, 24.0)]
+    hit = _conflicts([(0.0, 0.0, 0.0, 20.0), *both])
+    assert not hit[STRAIGHT] and hit.sum() == len(W) - 1
+    angled = _conflicts([(0.0, 0.0, np.radians(3.0), 20.0), *both])  # heading 3° left
+    assert 0 < (~angled).sum() <= 3 and W[~angled].max() < 0.0  # turning back to parallel

@@ -93,6 +93,25 @@ def lanes_of_route(net: SumoNetwork, edges: list[str]) -> np.ndarray:
     return np.array(sorted(set(rows)), dtype=np.int64)
 
 
+def strategic_off(sim, vid: str, per_change_m: float) -> list[str]:
+    """The lanes of ``vid``'s edge that are off its route now (SUMO lane ids): those more
+    than one lane change from a lane that leads on along the route (SUMO's getBestLanes
+    offset k, |k| ≥ 2) with less than |k| · ``per_change_m`` m of their continuation
+    left — the lanes of a diverge's wrong side close to it, as SUMO's own strategic lane
+    changing sees them. The best lanes and their neighbours stay on the route (the NGSIM
+    routes are the lanes driven and their neighbours). Why: on the freeway every lane of
+    the weave's edge is on the route of cars bound for the off-ramp and the main road
+    alike, and the hours broke down at the diverge with learned cars standing at the
+    ends of the wrong lanes. Measured with 150 m (eighth session, guard on): seed 0 to
+    1,800 s 97.3 % completion (without: 81 % at 1,744 s), but seed 1 jammed by 980 s
+    (51 %, 84 collisions per 1,000 km; without: 100 % at 900 s) — the forced changes
+    across four lanes of dense traffic collide. Hence off by default
+    (``TakeoverConfig.strategic_m``)."""
+    pos = sim.vehicle.getLanePosition(vid)
+    return [lane for lane, length, _, offset, _, _ in sim.vehicle.getBestLanes(vid)
+            if abs(offset) >= 2 and length - pos < abs(offset) * per_change_m]
+
+
 CURVE_AHEAD_M = 5.0  # the lane's curvature is read over this much of it ahead
 
 
