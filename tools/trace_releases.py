@@ -26,6 +26,7 @@ from collections import Counter, deque
 from pathlib import Path
 
 import numpy as np
+from tqdm import tqdm
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from bench_kinematics import emit, machine  # noqa: E402
@@ -120,9 +121,12 @@ def trace(scenario: str, end: float, guard: bool, seed: int, takeover: float,
     collisions, seen = [], set()
     past = deque(maxlen=round(max(BEFORE_S) / sim.simulation.getDeltaT()) + 1)
     sizes: dict = {}  # read_agents' size cache
+    bar = tqdm(total=end, desc="trace", unit="s", file=sys.stderr,
+               bar_format="{l_bar}{bar}| {n:.0f}/{total_fmt} s [{elapsed}<{remaining}]")
     try:
         while sim.simulation.getTime() < end - 1e-9:
             sim.simulationStep()
+            bar.update(min(sim.simulation.getDeltaT(), max(0.0, end - bar.n)))
             if approach:
                 past.append(_snapshot(sim, sizes))
             now = {}
@@ -138,6 +142,7 @@ def trace(scenario: str, end: float, guard: bool, seed: int, takeover: float,
                     for v in ctl.driven if sim.vehicle.getSpeed(v) < 0.1]
         releases = dict(ctl.counters.releases)
     finally:
+        bar.close()
         ctl.detach()
         sim.simulationStep()
         sim.close()
