@@ -42,7 +42,7 @@ import torch
 from kigras_sumo.actions import ActionVocab
 from kigras_sumo.constants import DT_MODEL
 from kigras_sumo.lane_fence import fence_mask
-from kigras_sumo.parallel import row_workers, thread_map
+from kigras_sumo.parallel import row_blocks, row_workers, thread_map
 from kigras_sumo.route_guard import curve_speed, off_route
 from kigras_sumo.side_guard import box_shapes, steering_conflicts
 from kigras_sumo.tokens import TokenSet
@@ -171,10 +171,9 @@ def guard_logits(logits: torch.Tensor, ts: TokenSet, cfg: GuardConfig,
     if n <= BLOCK_ROWS:
         return guard_rows(logits, ts, cfg, vocab, leaders, fence)
     take = lambda arrays, r: None if arrays is None else tuple(a[r] for a in arrays)  # noqa: E731
-    blocks = [slice(i, i + BLOCK_ROWS) for i in range(0, n, BLOCK_ROWS)]
     parts = thread_map(lambda r: guard_rows(
         logits[r], ts.rows(r), cfg, vocab, take(leaders, r), take(fence, r)),
-        blocks, row_workers(n, SPLIT_ROWS))
+        row_blocks(n, BLOCK_ROWS), row_workers(n, SPLIT_ROWS))
     return torch.cat([p[0] for p in parts]), torch.cat([p[1] for p in parts])
 
 

@@ -28,7 +28,7 @@ import torch
 import torch.nn.functional as F
 from torch import nn
 
-from kigras_sumo.parallel import thread_map
+from kigras_sumo.parallel import row_blocks, thread_map
 from kigras_sumo.types import AgentType, MapType, SignalState
 
 
@@ -251,9 +251,8 @@ class KigrasModel(nn.Module):
                 n <= self.INFERENCE_CHUNK * workers:
             return self._encode(b)
         order = b.agent_mask.sum((1, 2)).argsort(stable=True)
-        size = self.INFERENCE_CHUNK
-        chunks = [StepBatch(**{k: v[order[lo:lo + size]] for k, v in b.__dict__.items()})
-                  for lo in range(0, n, size)]
+        chunks = [StepBatch(**{k: v[order[r]] for k, v in b.__dict__.items()})
+                  for r in row_blocks(n, self.INFERENCE_CHUNK)]
         return torch.cat(thread_map(self._encode, chunks, workers))[order.argsort()]
 
     def _encode(self, b: StepBatch) -> torch.Tensor:

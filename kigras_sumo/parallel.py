@@ -72,6 +72,11 @@ def row_workers(rows: int, min_rows: int) -> int:
     return max(1, min(torch.get_num_threads(), rows // min_rows))
 
 
+def row_blocks(rows: int, size: int) -> list[slice]:
+    """Consecutive slices of at most ``size`` of ``rows`` rows (the last may be shorter)."""
+    return [slice(lo, lo + size) for lo in range(0, rows, size)]
+
+
 def thread_map(fn: Callable, chunks: list, workers: int) -> list:
     """``[fn(c) for c in chunks]``, the chunks spread over ``workers`` Python threads that
     run torch single-threaded (torch's and numpy's large operations release the GIL): on

@@ -30,6 +30,7 @@ import numpy as np
 import torch
 
 from kigras_sumo.constants import DT_MODEL
+from kigras_sumo.parallel import row_blocks
 from kigras_sumo.tokens import TokenSet
 from kigras_sumo.types import MapType
 
@@ -85,8 +86,8 @@ def route_violation(ts: TokenSet, yaw_rates: np.ndarray, margin_m: float, headin
     b = len(ts.map_mask)
     if b <= ROW_BLOCK:
         return _violation(ts, yaw_rates, margin_m, heading_deg, horizon_s)
-    parts = [_violation(ts.rows(slice(i, i + ROW_BLOCK)), yaw_rates, margin_m, heading_deg,
-                        horizon_s) for i in range(0, b, ROW_BLOCK)]
+    parts = [_violation(ts.rows(r), yaw_rates, margin_m, heading_deg, horizon_s)
+             for r in row_blocks(b, ROW_BLOCK)]
     return torch.cat([v for v, _ in parts]), torch.cat([h for _, h in parts])
 
 
