@@ -245,6 +245,10 @@ def _add_run(sub: argparse._SubParsersAction) -> None:
                    help="who drives junction crossings with foes: SUMO (default; learned "
                         "cars are handed over before and taken over again behind) or the "
                         "learned model")
+    p.add_argument("--fork-m", type=float, default=None, metavar="M",
+                   help="with --junctions sumo, SUMO also drives the last M m (plus the "
+                        "junction handoff distance) before a fork, where lanes part for "
+                        "different edges: a freeway diverge (default 100; 0: the model)")
     p.add_argument("--out", type=Path, default=Path("out/run_sumo"))
     p.set_defaults(run=_run_run)
 
@@ -262,7 +266,8 @@ def _run_run(args: argparse.Namespace) -> int:
         takeover = TakeoverConfig(
             fraction=args.takeover if args.takeover is not None else 0.0,
             vtypes=tuple(v for v in (args.vtypes or "").split(",") if v), ids=args.ids,
-            seed=args.seed, junctions=getattr(args, "junctions", "sumo"))
+            seed=args.seed, junctions=getattr(args, "junctions", "sumo"),
+            **({} if getattr(args, "fork_m", None) is None else {"fork_m": args.fork_m}))
     except ValueError as e:
         raise DataError("--takeover", str(e)) from None
     from kigras_sumo.guard import GuardConfig

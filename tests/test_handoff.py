@@ -6,7 +6,7 @@ from sumo_helpers import fixed_policy, sumo_on
 
 from kigras_sumo.guard import GuardConfig
 from kigras_sumo.sampling import SamplingConfig
-from kigras_sumo.sumo.handoff import conflict_ahead, handoff_distance, may_take_over
+from kigras_sumo.sumo.handoff import FORK_M, conflict_ahead, handoff_distance, may_take_over
 
 GREEDY = SamplingConfig(mode="greedy")
 
@@ -34,7 +34,7 @@ def test_conflict_ahead_is_the_junction_with_foes_zero_inside_and_inf_without():
             if sim.vehicle.getLaneID("car").startswith(":"):
                 break
         assert conflict_ahead(sim, "car", ("A0B0", "B0C0"), caches) == 0.0
-    with sumo_on("freeway") as (sim, _):  # a lane that only goes on: nothing to hand over
+    with sumo_on("freeway") as (sim, _):  # lanes that all go on: nothing to hand over
         sim.route.add("r", ["AB", "BC", "CD"])
         sim.vehicle.add("car", "r", departPos="100", departSpeed="0", departLane="2")
         sim.route.add("weave", ["BC", "CD"])  # BC_0 leads only to the off-ramp
@@ -44,8 +44,49 @@ def test_conflict_ahead_is_the_junction_with_foes_zero_inside_and_inf_without():
         links = sim.vehicle.getNextLinks("car")
         assert links and np.isinf(conflict_ahead(sim, "car", ("AB", "BC"), {}))
         assert conflict_ahead(sim, "wrong", ("BC", "CD"), {}) == 0.0  # SUMO changes lanes
-        assert np.isinf(conflict_ahead(sim, "right", ("BC", "CD"), {}))
+        # BC parts at C (BC_0 to the off-ramp, the rest to CD): a fork, FORK_M before it
+        left = sim.lane.getLength("BC_1") - sim.vehicle.getLanePosition("right")
+        assert abs(conflict_ahead(sim, "right", ("BC", "CD"), {}) - (left - FORK_M)) < 1e-6
+        assert np.isinf(conflict_ahead(sim, "right", ("BC", "CD"), {}, fork_m=0.0))
     assert handoff_distance(0.0) < handoff_distance(10.0)
+
+
+def _through_the_diverge(fork_m: float | None):
+    """A learned car driven from AB along BC (which parts at C) to CD: where it was handed
+    to SUMO (edge, lane position) and the controller's counters."""
+    from kigras_sumo.sumo.controller import attach
+
+    extra = {} if fork_m is None else {"fork_m": fork_m}
+    with sumo_on("freeway") as (sim, controllers):
+        sim.route.add("r", ["AB", "BC", "CD"])
+        sim.vehicle.add("car", "r", departPos="300", departSpeed="20", departLane="2")
+        ctl = attach(sim, _cruise(0.0), ids="car", guard=GuardConfig(), sampling=GREEDY,
+                     **extra)
+        controllers.append(ctl)
+        where = []
+        for _ in range(1500):
+            driven = "car" in ctl.driven
+            sim.simulationStep()
+            if driven and "car" in ctl.paused:
+                where.append((sim.vehicle.getRoadID("car"), sim.vehicle.getLanePosition("car"),
+                              sim.vehicle.getSpeed("car")))
+            if ctl.counters.releases:
+                break
+        return where, ctl.counters
+
+
+def test_sumo_drives_the_last_stretch_before_a_fork():
+    # the merge junction B's internal lane is SUMO's either way (a junction's inside);
+    # after it the car is taken over on BC, then handed over FORK_M before the diverge
+    # plus the handoff distance; CD, behind it, is its route's last edge: a finished trip
+    where, c = _through_the_diverge(None)
+    assert [w[0] for w in where] == [":B_1", "BC"] and c.takeovers == 2
+    assert c.releases["route_end"] == 1 and sum(c.releases.values()) == 1
+    _, pos, speed = where[1]
+    start = 756.0 - FORK_M - handoff_distance(speed)  # BC's length: 756 m
+    assert start - 5.0 < pos < start + 5.0
+    where, c = _through_the_diverge(0.0)  # forks off: the model drives to C's inside
+    assert [w[0] for w in where] == [":B_1", ":C_1"] and c.takeovers == 2
 
 
 def test_a_learned_car_crosses_junctions_under_sumo_and_is_taken_over_between_them():

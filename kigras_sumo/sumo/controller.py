@@ -198,7 +198,7 @@ class KigrasController:
         """Whether a candidate with enough history may be taken over now: always, or with
         SUMO driving the junctions, far enough from the next conflict."""
         return (self.takeover.junctions != "sumo"
-                or may_take_over(self.sim, vid, speed, self._handoff))
+                or may_take_over(self.sim, vid, speed, self._handoff, self.takeover.fork_m))
 
     # -- deciding and moving -----------------------------------------------------------
     def _advance(self, live, index: dict[str, int], now: float, dt: float) -> None:
@@ -308,8 +308,8 @@ class KigrasController:
             if cause is not None:
                 self.release(vid, cause)
             elif self.takeover.junctions == "sumo" and conflict_ahead(
-                    self.sim, vid, car.route_step, self._handoff, lane) < handoff_distance(
-                    float(car.state[3])):
+                    self.sim, vid, car.route_step, self._handoff, lane,
+                    self.takeover.fork_m) < handoff_distance(float(car.state[3])):
                 self.hand_off(vid)
 
     def _paused_checks(self, present: set[str]) -> None:

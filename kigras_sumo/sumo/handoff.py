@@ -10,6 +10,13 @@ every junction link that has foes, and as soon as it is on a lane that does not 
 along its route (the model knows the route by edges, not by lanes: SUMO's strategic lane
 changing takes it to a lane that does), and taken over again once it has ``history_s`` of
 SUMO-driven history and the next conflict is far enough ahead.
+
+A *fork* — the end of a route edge where some lanes do not lead to the route's next edge,
+like the freeway's diverge at C — is a conflict too, ``fork_m`` before it: there the cars
+bound elsewhere change lanes across the car's own, and SUMO's cooperative lane changing
+makes room for them where the learned drivers, who see no blinkers, did not (measured:
+every freeway-hour breakdown traced in the seventh and eighth sessions began within 50 m
+of the diverge; ``docs/benchmarks.md``, ninth session).
 """
 
 from __future__ import annotations
@@ -17,11 +24,12 @@ from __future__ import annotations
 import numpy as np
 
 from kigras_sumo.sumo.right_of_way import internal_chain, internal_foes
-from kigras_sumo.sumo.world import lane_end
+from kigras_sumo.sumo.world import lane_end, leads_to_edges
 
 HANDOFF_M = 15.0  # hand over this far before a conflict …
 HANDOFF_S = 3.0  # … plus this many seconds of driving at the current speed
 RETAKE_MARGIN_M = 10.0  # take over again only this much farther from the next conflict
+FORK_M = 100.0  # a fork counts as a conflict this far before the end of its edge
 JUNCTION_MODES = ("sumo", "kigras")
 
 
@@ -31,14 +39,15 @@ def handoff_distance(speed: float) -> float:
 
 
 def conflict_ahead(sim, vid: str, route_step: tuple[str, str] | None, caches: dict,
-                   lane: str | None = None) -> float:
+                   lane: str | None = None, fork_m: float = FORK_M) -> float:
     """Distance (m) from ``vid``'s front bumper to the next place SUMO's rules should
-    handle: the end of its lane before a junction link whose internal lanes have foes.
-    0 on a junction's internal lane and on a lane that does not lead to the route's next
-    edge (``route_step``: the route's current and next edge; :func:`world.lane_end`); inf
-    where neither lies ahead on this lane. ``caches``: a dict kept by the caller (links
-    and their foes, lane → next edges, what ends each lane on each route step);
-    ``lane``: the vehicle's lane if the caller has read it."""
+    handle: the end of its lane before a junction link whose internal lanes have foes, or
+    ``fork_m`` before the end of a fork (:func:`_is_fork`; ``fork_m`` 0: forks are not
+    handed over). 0 on a junction's internal lane and on a lane that does not lead to the
+    route's next edge (``route_step``: the route's current and next edge;
+    :func:`world.lane_end`); inf where none lies ahead on this lane. ``caches``: a dict
+    kept by the caller (links and their foes, lane → next edges, what ends each lane on
+    each route step); ``lane``: the vehicle's lane if the caller has read it."""
     lane = sim.vehicle.getLaneID(vid) if lane is None else lane
     if not lane:
         return np.inf
@@ -52,21 +61,38 @@ def conflict_ahead(sim, vid: str, route_step: tuple[str, str] | None, caches: di
     kind, length = ends[key]
     if kind == "wrong_lane":  # measured on the freeway: learned cars stayed in the lanes
         return 0.0  # they came in and stood at the weave's lane ends
-    if kind == "conflict":
-        return max(length - sim.vehicle.getLanePosition(vid), 0.0)
-    return np.inf
+    lead = {"conflict": 0.0, "fork": fork_m if fork_m > 0 else None}.get(kind)
+    if lead is None:
+        return np.inf
+    return max(length - sim.vehicle.getLanePosition(vid) - lead, 0.0)
 
 
 def _lane_end_kind(sim, vid: str, lane: str, route_step: tuple[str, str] | None,
                    caches: dict) -> str | None:
     """What ends ``lane`` for ``vid`` on ``route_step``: "wrong_lane" (it does not lead to
-    the route's next edge), "conflict" (a junction link with foes), or None."""
-    if np.isfinite(lane_end(sim, vid, route_step, caches.setdefault("leads_to", {}), lane)):
+    the route's next edge), "conflict" (a junction link with foes), "fork" (a lane of its
+    edge does not lead on), or None."""
+    leads_to = caches.setdefault("leads_to", {})
+    if np.isfinite(lane_end(sim, vid, route_step, leads_to, lane)):
         return "wrong_lane"
     links = sim.vehicle.getNextLinks(vid)
     if links and links[0][4] and _has_foes(sim, links[0][4], caches):
         return "conflict"
+    if route_step is not None and _is_fork(sim, lane, route_step, leads_to):
+        return "fork"
     return None
+
+
+def _is_fork(sim, lane: str, route_step: tuple[str, str], leads_to: dict) -> bool:
+    """Whether ``lane``, on the route's current edge ``route_step[0]``, ends where the
+    edge's lanes part: some lane of that edge does not lead to the next edge
+    ``route_step[1]`` (it leads elsewhere, or ends). ``leads_to``: lane → the edges it
+    leads to (:func:`world.leads_to_edges`), kept by the caller."""
+    edge = lane.rsplit("_", 1)[0]
+    if edge != route_step[0]:
+        return False
+    lanes = (f"{edge}_{i}" for i in range(sim.edge.getLaneNumber(edge)))
+    return any(route_step[1] not in leads_to_edges(sim, other, leads_to) for other in lanes)
 
 
 def route_step_of(sim, vid: str) -> tuple[str, str] | None:
@@ -75,11 +101,11 @@ def route_step_of(sim, vid: str) -> tuple[str, str] | None:
     return (route[i], route[i + 1]) if i + 1 < len(route) else None
 
 
-def may_take_over(sim, vid: str, speed: float, caches: dict) -> bool:
+def may_take_over(sim, vid: str, speed: float, caches: dict, fork_m: float = FORK_M) -> bool:
     """Whether a SUMO-driven ``vid`` at ``speed`` (m/s) is far enough from the next
     conflict to be taken over (not inside a junction, RETAKE_MARGIN_M beyond the handoff
-    distance)."""
-    dist = conflict_ahead(sim, vid, route_step_of(sim, vid), caches)
+    distance; ``fork_m`` as :func:`conflict_ahead`'s)."""
+    dist = conflict_ahead(sim, vid, route_step_of(sim, vid), caches, fork_m=fork_m)
     return dist > handoff_distance(speed) + RETAKE_MARGIN_M
 
 

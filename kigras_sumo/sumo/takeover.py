@@ -9,7 +9,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from kigras_sumo.constants import DT_MODEL
-from kigras_sumo.sumo.handoff import JUNCTION_MODES
+from kigras_sumo.sumo.handoff import FORK_M, JUNCTION_MODES
 
 
 @dataclass(frozen=True)
@@ -30,6 +30,7 @@ class TakeoverConfig:
     stuck_s: float = 120.0  # … or once it has stood this long not at a red light (0: never)
     lane_end_s: float = 10.0  # … or this long at the end of a lane off its route (0: no stop)
     junctions: str = "sumo"  # "sumo": SUMO drives each junction crossing with foes (handoff)
+    fork_m: float = FORK_M  # … and the last this many m before a fork (handoff.py; 0: none)
     strategic_m: float = 0.0  # > 0: a lane k ≥ 2 changes from the route's best lanes is off
     # the route within k · this many m of its end (world.strategic_off); off by default:
     # 150 m measured mixed on the freeway (docs/benchmarks.md, eighth session)
@@ -37,9 +38,10 @@ class TakeoverConfig:
     def __post_init__(self) -> None:
         if not 0.0 <= self.fraction <= 1.0 or self.history_s < DT_MODEL or self.capacity < 1:
             raise ValueError("TakeoverConfig: 0 ≤ fraction ≤ 1, history ≥ 0.5 s, capacity ≥ 1")
-        if self.offroad_m <= 0 or min(self.stuck_s, self.lane_end_s, self.strategic_m) < 0:
+        if self.offroad_m <= 0 or min(self.stuck_s, self.lane_end_s, self.strategic_m,
+                                      self.fork_m) < 0:
             raise ValueError("TakeoverConfig: offroad_m must be positive, stuck_s, "
-                             "lane_end_s and strategic_m ≥ 0")
+                             "lane_end_s, strategic_m and fork_m ≥ 0")
         if self.junctions not in JUNCTION_MODES:
             raise ValueError(f"TakeoverConfig: junctions must be one of {JUNCTION_MODES}")
 

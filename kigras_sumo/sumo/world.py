@@ -229,11 +229,17 @@ def lane_end(sim, vid: str, step: tuple[str, str] | None, cache: dict[str, set[s
     lane = sim.vehicle.getLaneID(vid) if lane is None else lane
     if step is None or not lane or lane.rsplit("_", 1)[0] != step[0]:
         return np.inf
-    if lane not in cache:
-        cache[lane] = {link[0].rsplit("_", 1)[0] for link in sim.lane.getLinks(lane)}
-    if step[1] in cache[lane]:
+    if step[1] in leads_to_edges(sim, lane, cache):
         return np.inf
     return max(sim.lane.getLength(lane) - sim.vehicle.getLanePosition(vid), 0.0)
+
+
+def leads_to_edges(sim, lane: str, cache: dict[str, set[str]]) -> set[str]:
+    """The edges ``lane``'s links lead to (empty where it ends); ``cache``: lane → that
+    set, kept by the caller (the network does not change)."""
+    if lane not in cache:
+        cache[lane] = {link[0].rsplit("_", 1)[0] for link in sim.lane.getLinks(lane)}
+    return cache[lane]
 
 
 def stuck(sim, vid: str, after_s: float) -> bool:
