@@ -43,7 +43,7 @@ from kigras_sumo.sumo.handback import (
 from kigras_sumo.sumo.handoff import conflict_ahead, handoff_distance, may_take_over
 from kigras_sumo.sumo.listener import add_listener
 from kigras_sumo.sumo.takeover import Counters, Driven, TakeoverConfig
-from kigras_sumo.sumo.world import lanes_of_route, read_agents, read_signals, strategic_off
+from kigras_sumo.sumo.world import read_agents, read_signals, route_mask
 from kigras_sumo.tokens import StaticMap, build_tokens
 
 
@@ -232,7 +232,8 @@ class KigrasController:
         vids = list(self.driven)
         rows = np.array([index[v] for v in vids])
         world = live.world.with_states(rows, np.stack([self.driven[v].state for v in vids]))
-        on_route = self._on_route(vids)
+        on_route = route_mask(self.sim, self.net, [(v, self.driven[v]) for v in vids],
+                              self._lane_row, self.takeover.strategic_m)
         ts = build_tokens(world, rows, self.static, read_signals(self.sim, self.net), on_route)
         slots = torch.tensor([self.driven[v].slot for v in vids])
         with torch.inference_mode():
@@ -249,24 +250,6 @@ class KigrasController:
         for k, v in enumerate(vids):
             self.driven[v].action = u[k]
         self.counters.decisions += len(vids)
-
-    def _on_route(self, vids: list[str]) -> np.ndarray:
-        """(B, L) bool, the lanes of each vehicle's remaining route (and the junction lanes
-        between), less the wrong lanes near a diverge (:func:`world.strategic_off`)."""
-        on_route = np.zeros((len(vids), len(self.net.roadmap.lane_ids)), bool)
-        for k, v in enumerate(vids):
-            car = self.driven[v]
-            if car.lanes is None or car.lanes[0] != car.route_index:  # changes per edge only
-                car.lanes = (car.route_index,
-                             lanes_of_route(self.net, list(car.route[car.route_index:])))
-            on_route[k, car.lanes[1]] = True
-            if self.takeover.strategic_m:
-                try:
-                    off = strategic_off(self.sim, v, self.takeover.strategic_m)
-                except Exception:  # noqa: BLE001 - no best lanes known: the whole route
-                    off = []
-                on_route[k, [self._lane_row[ln] for ln in off if ln in self._lane_row]] = False
-        return on_route
 
     def _leaders(self, vids: list[str], world, index: dict[str, int]):
         """What the guard must stop for beyond the tokens (:mod:`guard_inputs`)."""

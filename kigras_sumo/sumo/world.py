@@ -93,6 +93,28 @@ def lanes_of_route(net: SumoNetwork, edges: list[str]) -> np.ndarray:
     return np.array(sorted(set(rows)), dtype=np.int64)
 
 
+def route_mask(sim: ModuleType, net: SumoNetwork, cars: list, lane_row: dict[str, int],
+               strategic_m: float = 0.0) -> np.ndarray:
+    """(B, L) bool, the lanes of each driven vehicle's remaining route (and the junction
+    lanes between), less the wrong lanes near a diverge where ``strategic_m`` > 0
+    (:func:`strategic_off`). ``cars``: (vehicle id, its controller state with ``route``,
+    ``route_index`` and the ``lanes`` cache, refreshed here once per route edge);
+    ``lane_row``: SUMO lane id → row of ``net.roadmap.lane_ids``."""
+    on_route = np.zeros((len(cars), len(net.roadmap.lane_ids)), bool)
+    for k, (vid, car) in enumerate(cars):
+        if car.lanes is None or car.lanes[0] != car.route_index:  # changes per edge only
+            car.lanes = (car.route_index,
+                         lanes_of_route(net, list(car.route[car.route_index:])))
+        on_route[k, car.lanes[1]] = True
+        if strategic_m:
+            try:
+                off = strategic_off(sim, vid, strategic_m)
+            except Exception:  # noqa: BLE001 - no best lanes known: the whole route
+                off = []
+            on_route[k, [lane_row[ln] for ln in off if ln in lane_row]] = False
+    return on_route
+
+
 def strategic_off(sim, vid: str, per_change_m: float) -> list[str]:
     """The lanes of ``vid``'s edge that are off its route now (SUMO lane ids): those more
     than one lane change from a lane that leads on along the route (SUMO's getBestLanes
