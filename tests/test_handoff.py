@@ -97,10 +97,13 @@ def test_a_learned_car_crosses_junctions_under_sumo_and_is_taken_over_between_th
         sim.vehicle.add("car", "r", departPos="5", departSpeed="10")
         ctl = attach(sim, _cruise(), ids="car", guard=GuardConfig(), sampling=GREEDY)
         controllers.append(ctl)
-        inside_driven, driven_steps, collisions = 0, 0, 0
+        inside_driven, driven_steps, collisions, retaken = 0, 0, 0, []
         for _ in range(1200):
+            paused = "car" in ctl.paused
             sim.simulationStep()
             collisions += len(sim.simulation.getCollisions())
+            if paused and "car" in ctl.driven:  # taken over again behind a junction
+                retaken.append((sim.vehicle.getLanePosition("car"), ctl.driven["car"].state[3]))
             if "car" in ctl.driven:
                 driven_steps += 1
                 inside_driven += sim.vehicle.getLaneID("car").startswith(":")
@@ -110,6 +113,8 @@ def test_a_learned_car_crosses_junctions_under_sumo_and_is_taken_over_between_th
         assert c.driven == 1 and c.takeovers == 2 and c.handoffs == 2  # A0B0, B0C0
         assert dict(c.releases) == {"route_end": 1} and collisions == 0
         assert inside_driven == 0 and driven_steps > 50
+        # (on B0C0; C0C1 is the last edge) once its 1 s of history lies behind the junction
+        assert len(retaken) == 1 and all(pos >= 0.9 * v * 1.0 for pos, v in retaken)
         assert sim.vehicle.getRoadID("car") == "C0C1" and not ctl.paused
 
 

@@ -196,9 +196,11 @@ class KigrasController:
 
     def _may_take(self, vid: str, speed: float) -> bool:
         """Whether a candidate with enough history may be taken over now: always, or with
-        SUMO driving the junctions, far enough from the next conflict."""
+        SUMO driving the junctions, far enough from the next conflict and with its
+        history behind the last one."""
         return (self.takeover.junctions != "sumo"
-                or may_take_over(self.sim, vid, speed, self._handoff, self.takeover.fork_m))
+                or may_take_over(self.sim, vid, speed, self._handoff, self.takeover.fork_m,
+                                 self.takeover.history_s))
 
     # -- deciding and moving -----------------------------------------------------------
     def _advance(self, live, index: dict[str, int], now: float, dt: float) -> None:

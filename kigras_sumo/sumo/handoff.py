@@ -101,10 +101,19 @@ def route_step_of(sim, vid: str) -> tuple[str, str] | None:
     return (route[i], route[i + 1]) if i + 1 < len(route) else None
 
 
-def may_take_over(sim, vid: str, speed: float, caches: dict, fork_m: float = FORK_M) -> bool:
+def may_take_over(sim, vid: str, speed: float, caches: dict, fork_m: float = FORK_M,
+                  history_s: float = 0.0) -> bool:
     """Whether a SUMO-driven ``vid`` at ``speed`` (m/s) is far enough from the next
     conflict to be taken over (not inside a junction, RETAKE_MARGIN_M beyond the handoff
-    distance; ``fork_m`` as :func:`conflict_ahead`'s)."""
+    distance; ``fork_m`` as :func:`conflict_ahead`'s) and its last ``history_s`` of driving
+    lie on its lane (front bumper ≥ speed · history_s along it): behind a junction, not
+    while it still turns out of it. The history's last interval fills the model's
+    U-embedding, and a car taken over at the junction's exit went on turning (measured on
+    the arterial: 7 of 8 collisions of an hour in the first 10 m behind a junction, two
+    cars that had turned in from both sides side by side, one of them drifting on across
+    the lane line; ``docs/benchmarks.md``, ninth session)."""
+    if sim.vehicle.getLanePosition(vid) < speed * history_s:
+        return False
     dist = conflict_ahead(sim, vid, route_step_of(sim, vid), caches, fork_m=fork_m)
     return dist > handoff_distance(speed) + RETAKE_MARGIN_M
 
