@@ -288,8 +288,8 @@ def _run_run(args: argparse.Namespace) -> int:
           f"{s['decisions']} decisions ({s['decisions_per_s']:.0f}/s)")
     if s["junction_handoffs"]:
         share = s["model_distance_share"]
-        print(f"junction crossings handed to SUMO: {s['junction_handoffs']}; the model drove "
-              f"{'n/a' if share is None else f'{100 * share:.0f} %'} of the selected "
+        print(f"handed to SUMO before a junction or a fork: {s['junction_handoffs']}; the "
+              f"model drove {'n/a' if share is None else f'{100 * share:.0f} %'} of the selected "
               f"vehicles' distance")
     per_km = s["collisions_driven_per_1000_km"]
     print(f"collisions involving driven vehicles: {s['collisions_driven']} (SUMO's check; "

@@ -75,7 +75,7 @@ class Counters:
     route's length (m, lanes only)."""
 
     takeovers: int = 0
-    handoffs: int = 0  # junction crossings handed to SUMO (junctions="sumo")
+    handoffs: int = 0  # handed to SUMO before a junction or a fork (junctions="sumo")
     decisions: int = 0
     releases: Counter = field(default_factory=Counter)
     errors: int = 0
