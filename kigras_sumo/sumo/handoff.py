@@ -61,10 +61,11 @@ def conflict_ahead(sim, vid: str, route_step: tuple[str, str] | None, caches: di
     kind, length = ends[key]
     if kind == "wrong_lane":  # measured on the freeway: learned cars stayed in the lanes
         return 0.0  # they came in and stood at the weave's lane ends
-    lead = {"conflict": 0.0, "fork": fork_m if fork_m > 0 else None}.get(kind)
-    if lead is None:
-        return np.inf
-    return max(length - sim.vehicle.getLanePosition(vid) - lead, 0.0)
+    if kind == "conflict":
+        return max(length - sim.vehicle.getLanePosition(vid), 0.0)
+    if kind == "fork" and fork_m > 0:
+        return max(length - sim.vehicle.getLanePosition(vid) - fork_m, 0.0)
+    return np.inf
 
 
 def _lane_end_kind(sim, vid: str, lane: str, route_step: tuple[str, str] | None,
