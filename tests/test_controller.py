@@ -122,8 +122,14 @@ def test_run_command_writes_outputs_and_summary(tmp_path):
     assert s["sublane_m"] == 0.8  # SUMO's sublane model by default …
     whole = tmp_path / "whole"
     assert main(["run", str(SCENARIO), "--model", str(tmp_path / "m.pt"), "--takeover", "0.5",
-                 "--end", "5", "--sublane", "0", "--no-fcd", "--out", str(whole)]) == 0
-    assert json.loads((whole / "summary.json").read_text())["sublane_m"] is None  # … or not
+                 "--end", "5", "--sublane", "0", "--no-fcd", "--fork-m", "0",
+                 "--out", str(whole)]) == 0
+    w = json.loads((whole / "summary.json").read_text())
+    assert w["sublane_m"] is None  # … or not
+    assert s["takeover"]["fork_m"] == 100.0 and w["takeover"]["fork_m"] == 0.0
+    assert main(["run", str(SCENARIO), "--model", str(tmp_path / "m.pt"), "--takeover", "0.5",
+                 "--fork-m", "-1", "--out", str(tmp_path / "bad")]) == 2
+    assert not (tmp_path / "bad").exists()
 
 
 def test_a_ctrl_c_stops_the_run_after_its_step_and_the_summary_is_still_written(tmp_path):
