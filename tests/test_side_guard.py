@@ -75,6 +75,17 @@ def test_a_car_angled_into_the_next_lane_behind_a_slower_one_steers_back():
     assert not hit[W < -0.2].all()
 
 
+def test_a_car_reaching_into_the_next_lane_steers_out_of_a_faster_ones_way():
+    """Its centre 2.2 m left of its lane's, 0.3 m of its width in the next lane: a faster
+    car coming along that lane overlaps it by less than half its width — steer right (SUMO's
+    car would not see it, its centre being on the other lane)."""
+    hit = _conflicts([(0.0, 2.2, 0.0, 15.0), (-15.0, LANE_WIDTH, 0.0, 25.0)])
+    assert hit[STRAIGHT] and hit[W > 0].all()
+    assert not hit[W < -0.2].all()
+    slow = _conflicts([(0.0, 2.2, 0.0, 15.0), (-15.0, LANE_WIDTH, 0.0, 15.0)])
+    assert not slow[STRAIGHT]  # one that keeps its distance leaves it alone
+
+
 def test_a_car_straight_behind_masks_nothing_steering_cannot_fix_a_rear_end():
     hit = _conflicts([(0.0, 0.0, 0.0, 5.0), (-8.0, 0.0, 0.0, 20.0)])
     assert not hit.any()

@@ -8,7 +8,8 @@ records every SUMO collision with a selected car (type, collider and victim, L =
 the model, H = handed to SUMO for a junction, S = SUMO's own, speeds, the learned car's
 state, and ``before``: where the victim was in the collider's frame 3, 2, 1 and 0.5 s
 earlier — ahead and beside (m, box centres), both speeds, the victim's heading to the
-collider's; a lane change begins metres beside, a rear-end straight ahead) and every
+collider's, both cars' SUMO lanes and lateral places on them; a lane change begins
+metres beside, a rear-end straight ahead) and every
 release that is not
 ``route_end`` — time, cause, the car's CTRA state and
 last action, the lane and edge SUMO put it on, its route — and, at the end, every driven
@@ -56,15 +57,20 @@ def _collision(sim, ctl, c, past: deque) -> dict:
             "before": _approach(past, c.collider, c.victim, sim.simulation.getDeltaT())}
 
 
-def _snapshot(sim, static: dict) -> dict[str, tuple[float, float, float, float]]:
-    """Every vehicle's and person's box centre (x, y) m, heading (rad) and speed (m/s),
-    by id (:func:`world.read_agents`; ``static``: its size cache, kept by the caller)."""
+def _snapshot(sim, static: dict) -> dict[str, tuple]:
+    """Every vehicle's and person's box centre (x, y) m, heading (rad), speed (m/s), and
+    for vehicles SUMO's lane and lateral place on it (m, + left of its centre line), by
+    id (:func:`world.read_agents`; ``static``: its size cache, kept by the caller)."""
     from kigras_sumo.sumo.world import read_agents
 
     live = read_agents(sim, static)
     w = live.world
     rows = np.column_stack([w.xy, w.yaw, w.speed]).tolist()
-    return dict(zip(live.ids.tolist(), map(tuple, rows), strict=True))
+    lanes = [(sim.vehicle.getLaneID(v), sim.vehicle.getLateralLanePosition(v))
+             if not person else ("", 0.0) for v, person in zip(live.ids.tolist(),
+                                                               live.person.tolist(),
+                                                               strict=True)]
+    return {v: (*r, *lane) for v, r, lane in zip(live.ids.tolist(), rows, lanes, strict=True)}
 
 
 def _approach(past: deque, collider: str, victim: str, dt: float) -> list[dict]:
@@ -76,11 +82,12 @@ def _approach(past: deque, collider: str, victim: str, dt: float) -> list[dict]:
         k = round(back / dt) + 1
         if k > len(past) or collider not in past[-k] or victim not in past[-k]:
             continue
-        (xa, ya, ha, va), (xb, yb, hb, vb) = past[-k][collider], past[-k][victim]
+        (xa, ya, ha, va, la, pa), (xb, yb, hb, vb, lb, pb) = past[-k][collider], past[-k][victim]
         ahead, beside = to_local_frame(np.array([xb, yb]), np.array([xa, ya]), ha)
         rows.append({"dt": -back, "ahead_m": round(float(ahead), 1),
                      "beside_m": round(float(beside), 1), "speeds": [round(va, 1), round(vb, 1)],
-                     "heading_deg": round(math.degrees(float(wrap_angle(hb - ha))))})
+                     "heading_deg": round(math.degrees(float(wrap_angle(hb - ha)))),
+                     "lanes": [la, lb], "lateral_m": [round(pa, 2), round(pb, 2)]})
     return rows
 
 
