@@ -44,7 +44,7 @@ from kigras_sumo.constants import DT_MODEL
 from kigras_sumo.lane_fence import fence_mask
 from kigras_sumo.parallel import row_blocks, row_workers, thread_map
 from kigras_sumo.route_guard import curve_speed, off_route
-from kigras_sumo.side_guard import box_shapes, steering_conflicts
+from kigras_sumo.side_guard import box_shapes, steering_counts
 from kigras_sumo.tokens import TokenSet
 from kigras_sumo.types import SignalState
 
@@ -190,17 +190,16 @@ def guard_rows(logits: torch.Tensor, ts: TokenSet, cfg: GuardConfig,
     lines; the slower safe speed of the two rules. ``fence``: (room left, room right,
     heading to the lane, lane curvature) (B,) each, m, m, rad and 1/m, where the
     carriageway is known
-    (:mod:`kigras_sumo.lane_fence`; inf room: none) — it wins over the other lateral
-    rules when together they would leave nothing."""
+    (:mod:`kigras_sumo.lane_fence`; inf room: none) — it wins over route keeping when
+    together they would leave nothing; steering clear chooses among what those two
+    leave (:func:`_lateral`)."""
     v = ts.agent_velocity[:, 0, 0].astype(np.float64)
     shapes = box_shapes(ts)  # every rule's view of the boxes, computed once
     unsafe = _longitudinal(ts, v, cfg, vocab, leaders, shapes).to(logits.device)
     unsafe |= _turning_on_the_spot(v, cfg, vocab, logits.device)
-    lateral = _lateral(ts, cfg, vocab, shapes)
-    if fence is not None and cfg.lane_fence:
-        fenced = fence_mask(*fence, v, vocab.yaw_rate_values)
-        both = fenced if lateral is None else lateral | fenced
-        lateral = torch.where(both.all(-1, keepdim=True), fenced, both)
+    fenced = (fence_mask(*fence, v, vocab.yaw_rate_values)
+              if fence is not None and cfg.lane_fence else None)
+    lateral = _lateral(ts, cfg, vocab, shapes, fenced)
     if lateral is not None:
         unsafe |= lateral.to(logits.device).repeat(1, vocab.num_accel)
     # rules that leave nothing (steering back needs a turn the speed does not allow):
@@ -281,19 +280,38 @@ def traffic_near(ts: TokenSet, cfg: GuardConfig, reach_m: float = 30.0,
 
 
 def _lateral(ts: TokenSet, cfg: GuardConfig, vocab: ActionVocab,
-             shapes: tuple[np.ndarray, ...]) -> torch.Tensor | None:
-    """(B, J) bool, the yaw rates removed (never all): off the route, or into another box
-    unless that leaves none on the route (None: both rules off)."""
+             shapes: tuple[np.ndarray, ...], fenced: torch.Tensor | None
+             ) -> torch.Tensor | None:
+    """(B, J) bool, the yaw rates removed (never all; None: every lateral rule off). First
+    the hard rules — the carriageway fence ``fenced`` (B, J) (None: off) and route
+    keeping, the fence alone where together they leave nothing —, then, of the yaw rates
+    they leave, all but those with the fewest steering conflicts
+    (:func:`~kigras_sumo.side_guard.steering_counts`). Before, steering clear was dropped
+    as a whole when what it left and what the hard rules left did not meet — measured
+    on the freeway: a learned car reaching 0.2 m into the next lane in front of a car
+    closing at 13 m/s had to steer right harder than the fence's heading cap allowed,
+    the fence won, and the car drifted on into that lane (and was hit)."""
     w = vocab.yaw_rate_values
     off = (off_route(ts, w, cfg.route_margin_m, cfg.route_heading_deg, cfg.route_horizon_s,
                      cfg.route_tolerance_m) if cfg.keep_route else None)
+    hard = _first_wins(fenced, off)
     if not cfg.steer_clear:
-        return off
-    side = steering_conflicts(ts, w, cfg.steer_margin_m, shapes)
-    if off is None:
-        return side
-    both = off | side
-    return torch.where(both.all(-1, keepdim=True), off, both)
+        return hard
+    count = steering_counts(ts, w, cfg.steer_margin_m, shapes).float()
+    if hard is not None:
+        count = count.masked_fill(hard, float("inf"))
+    side = count > count.min(-1, keepdim=True).values
+    return side if hard is None else hard | side
+
+
+def _first_wins(first: torch.Tensor | None, second: torch.Tensor | None
+                ) -> torch.Tensor | None:
+    """Two (B, J) masks together, or ``first`` alone in the rows where together they
+    would remove everything (None: a rule that is off)."""
+    if first is None or second is None:
+        return second if first is None else first
+    both = first | second
+    return torch.where(both.all(-1, keepdim=True), first, both)
 
 
 def _turning_on_the_spot(v: np.ndarray, cfg: GuardConfig, vocab: ActionVocab,

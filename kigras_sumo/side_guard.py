@@ -146,16 +146,26 @@ def _gap_acceptance(points: torch.Tensor, heads: torch.Tensor, speed: np.ndarray
 
 def steering_conflicts(ts: TokenSet, yaw_rates: np.ndarray, margin_m: float,
                        shapes: tuple[np.ndarray, ...] | None = None) -> torch.Tensor:
-    """(B, J) bool: the yaw rates that would bring the target into another box within
-    CHECK_S, or cut in front of one coming from behind beside it, or behind one ahead
-    beside it, within FOLLOWER_S (:func:`_gap_acceptance`). A box ahead that
-    going straight meets too masks nothing (braking's business); the gap acceptance of
-    the ones beside masks straight on too, so that a car already angled across the lane
-    line steers back. Where every yaw rate conflicts (a car already too close beside),
-    those with the fewest conflicts — (box, checkpoint) pairs — stay open: steering away
-    from it, not any yaw rate at all, as when the rule gave up (measured on the freeway:
-    most collisions with SUMO's cars were learned cars drifting into the next lane 5–10 m
-    in front of a faster car). ``shapes``: :func:`box_shapes` of ``ts`` if computed."""
+    """(B, J) bool: the yaw rates with more conflicts than the fewest
+    (:func:`steering_counts`) — those that would bring the target into another box, or
+    cut in front of one coming from behind beside it, or behind one ahead beside it.
+    Where every yaw rate conflicts (a car already too close beside), those with the
+    fewest conflicts stay open: steering away from it, not any yaw rate at all, as when
+    the rule gave up (measured on the freeway: most collisions with SUMO's cars were
+    learned cars drifting into the next lane 5–10 m in front of a faster car)."""
+    count = steering_counts(ts, yaw_rates, margin_m, shapes)
+    return count > count.min(-1, keepdim=True).values
+
+
+def steering_counts(ts: TokenSet, yaw_rates: np.ndarray, margin_m: float,
+                    shapes: tuple[np.ndarray, ...] | None = None) -> torch.Tensor:
+    """(B, J) int, per yaw rate its conflicts — (box, checkpoint) pairs at which it would
+    bring the target into another box within CHECK_S, or cut in front of one coming from
+    behind beside it, or behind one ahead beside it, within FOLLOWER_S
+    (:func:`_gap_acceptance`). A box ahead that going straight meets too counts nothing
+    (braking's business); the gap acceptance of the ones beside counts against straight
+    on too, so that a car already angled across the lane line steers back. ``shapes``:
+    :func:`box_shapes` of ``ts`` if computed."""
     centre, heading, length, width = (torch.as_tensor(a, dtype=torch.float32)
                                       for a in shapes or box_shapes(ts))
     speed = np.maximum(ts.agent_velocity[:, 0, 0].astype(np.float64), 0.0)
@@ -175,8 +185,7 @@ def steering_conflicts(ts: TokenSet, yaw_rates: np.ndarray, margin_m: float,
     met = _meetings(points, heads, speed, (length[:, 0], width[:, 0]),
                     (c, vel, pick(heading), pick(length), w_o), valid, rear,
                     int(np.abs(yaw_rates).argmin()), margin_m)
-    count = met + gap_kept  # (B, J) conflicts per yaw rate
-    return count > count.min(-1, keepdim=True).values
+    return met + gap_kept  # (B, J) conflicts per yaw rate
 
 
 def _meetings(points: torch.Tensor, heads: torch.Tensor, speed: np.ndarray,

@@ -110,3 +110,21 @@ def test_squeezed_between_two_faster_cars_the_least_conflicting_yaw_rates_stay_o
     assert not hit[STRAIGHT] and hit.sum() == len(W) - 1
     angled = _conflicts([(0.0, 0.0, np.radians(3.0), 20.0), *both])  # heading 3° left
     assert 0 < (~angled).sum() <= 3 and W[~angled].max() < 0.0  # turning back to parallel
+
+
+def test_steering_clear_chooses_among_the_yaw_rates_the_fence_leaves():
+    """Steering out of a faster car's way needs a sharper right turn than the heading cap
+    allows at 13.4 m/s: the guard keeps the gentlest rightward yaw rates the fence leaves
+    open, not every yaw rate the fence leaves (which let the car drift on into the lane)."""
+    import torch
+
+    from kigras_sumo.guard import guard_rows
+
+    ts = _tokens([(0.0, 2.2, 0.0, 13.4), (-20.0, LANE_WIDTH, 0.0, 26.0)])
+    one = lambda x: np.array([x], dtype=np.float64)  # noqa: E731
+    fence = (one(np.inf), one(np.inf), one(0.0), one(0.0))  # no edges: the heading cap only
+    logits, _ = guard_rows(torch.zeros(1, len(VOCAB)), ts, CFG, VOCAB, fence=fence)
+    open_yaw = W[~torch.isinf(logits[0]).reshape(VOCAB.num_accel, -1).all(0).numpy()]
+    side = _conflicts([(0.0, 2.2, 0.0, 13.4), (-20.0, LANE_WIDTH, 0.0, 26.0)])
+    assert W[~side].max() < -0.3  # what steering clear alone would leave: beyond the cap
+    assert len(open_yaw) and open_yaw.max() < 0.0  # to the right only
