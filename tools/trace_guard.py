@@ -1,0 +1,128 @@
+"""What the guard saw and let through for one learned car over a time window; JSON out.
+
+    python tools/trace_guard.py freeway f0.1400 1379 1384 [--seed 2] [--takeover 0.5]
+        [--sublane 0.8] [--out F]
+
+Runs the scenario like ``kigras-sumo run --guard`` (libsumo, the same seed and takeover:
+the same simulation as ``tools/trace_releases.py`` with those options) up to the window's
+end and, at each of the car's decisions inside the window, records its SUMO lane and
+lateral place, speed, the room to the carriageway's edges and heading to the lane (the
+fence's inputs), the yaw rates each lateral rule alone would leave open (``fence_open``,
+``route_open``, ``side_open`` — the steering rule's fewest-conflict set; each as the
+smallest, the largest and how many, rad/s), those every rule together left (``open``),
+the action sampled, and the boxes near it in its
+frame (x ahead, y left, m; heading deg; speed m/s; within 40 m ahead or behind and 5 m
+beside). Read it beside a collision of ``trace_releases``: which rule let it through.
+"""
+
+from __future__ import annotations
+
+import argparse
+import math
+import sys
+from pathlib import Path
+
+import numpy as np
+import torch
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from bench_kinematics import emit, machine  # noqa: E402
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def _boxes(ts, k: int) -> list[list[float]]:
+    """The boxes near target ``k`` of token set ``ts``, in its frame."""
+    from kigras_sumo.side_guard import box_shapes
+
+    c, h, _, _ = box_shapes(ts.rows(slice(k, k + 1)))
+    m = ts.agent_mask[k]
+    return [[round(float(c[0, j, 0]), 1), round(float(c[0, j, 1]), 1),
+             round(math.degrees(h[0, j])), round(float(ts.agent_velocity[k, j, 0]), 1)]
+            for j in range(1, len(m)) if m[j] and abs(c[0, j, 0]) < 40 and abs(c[0, j, 1]) < 5]
+
+
+def _view(sim, vid: str, k: int, logits, ts, cfg, vocab, fence) -> dict:
+    """One decision of car ``vid`` (row ``k``): see the module docstring."""
+    from kigras_sumo.lane_fence import fence_mask
+    from kigras_sumo.route_guard import off_route
+    from kigras_sumo.side_guard import steering_conflicts
+
+    w, one = vocab.yaw_rate_values, ts.rows(slice(k, k + 1))
+    side = steering_conflicts(one, w, cfg.steer_margin_m)[0].numpy()
+    route = off_route(one, w, cfg.route_margin_m, cfg.route_heading_deg, cfg.route_horizon_s,
+                      cfg.route_tolerance_m)[0].numpy()
+    v = one.agent_velocity[:, 0, 0].astype(float)
+    fenced = (np.zeros(len(w), bool) if fence is None else
+              fence_mask(*(f[k:k + 1] for f in fence), v, w)[0].numpy())
+    open_all = w[~torch.isinf(logits[k]).reshape(vocab.num_accel, -1).all(0).numpy()]
+    return {"t": sim.simulation.getTime(), "speed": round(float(v[0]), 2),
+            "lane": sim.vehicle.getLaneID(vid),
+            "lateral_m": round(sim.vehicle.getLateralLanePosition(vid), 2),
+            "fence": None if fence is None else [round(float(f[k]), 3) for f in fence],
+            "fence_open": _span(w[~fenced]), "route_open": _span(w[~route]),
+            "side_open": _span(w[~side]), "open": _span(open_all), "boxes": _boxes(ts, k)}
+
+
+def _span(yaw: np.ndarray) -> list[float]:
+    """Smallest and largest of a set of yaw rates (rad/s) and how many (empty: [])."""
+    return [round(float(yaw.min()), 2), round(float(yaw.max()), 2), len(yaw)] if len(yaw) else []
+
+
+def trace_guard(scenario: str, vid: str, t0: float, t1: float, seed: int, takeover: float,
+                sublane: float) -> list[dict]:
+    import libsumo as sim
+
+    import kigras_sumo.sumo.controller as controller
+    from kigras_sumo.guard import GuardConfig
+    from kigras_sumo.sumo.run import COLLISIONS, sublane_args
+
+    cfg = ROOT / "scenarios" / scenario / f"{scenario}.sumocfg"
+    sim.start(["sumo", "-c", str(cfg), "--seed", str(seed), "--no-step-log", "true",
+               "--no-warnings", "true", *COLLISIONS, *sublane_args(sublane)])
+    ctl = controller.attach(sim, guard=GuardConfig(), fraction=takeover, seed=seed)
+    rows, plain = [], controller.guard_logits
+
+    def watched(logits, ts, cfg, vocab, leaders=None, fence=None):
+        out = plain(logits, ts, cfg, vocab, leaders, fence)
+        vids = list(ctl.driven)  # the order of the controller's batch
+        if t0 <= sim.simulation.getTime() <= t1 and vid in vids:
+            rows.append(_view(sim, vid, vids.index(vid), out[0], ts, cfg, vocab, fence))
+        return out
+
+    controller.guard_logits = watched
+    try:
+        while sim.simulation.getTime() < t1 - 1e-9:
+            sim.simulationStep()
+            if rows and "action" not in rows[-1] and vid in ctl.driven:
+                rows[-1]["action"] = [round(float(a), 2) for a in ctl.driven[vid].action]
+    finally:
+        controller.guard_logits = plain
+        ctl.detach()
+        sim.close()
+    return rows
+
+
+def main() -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("scenario", help="a folder of scenarios/")
+    ap.add_argument("vehicle", help="the learned car's SUMO id")
+    ap.add_argument("start", type=float, help="window start, simulated s")
+    ap.add_argument("end", type=float, help="window end, simulated s")
+    ap.add_argument("--seed", type=int, default=0)
+    ap.add_argument("--takeover", type=float, default=0.5)
+    ap.add_argument("--sublane", type=float, default=0.8, metavar="M")
+    ap.add_argument("--out", type=Path)
+    args = ap.parse_args()
+    if not args.start < args.end:
+        ap.error("the window's start must be before its end")
+    rows = trace_guard(args.scenario, args.vehicle, args.start, args.end, args.seed,
+                       args.takeover, args.sublane)
+    emit({"tool": "trace_guard", "machine": machine(), "scenario": args.scenario,
+          "vehicle": args.vehicle, "window_s": [args.start, args.end], "seed": args.seed,
+          "decisions": rows}, args.out)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
