@@ -10,6 +10,7 @@ lateral place, speed, the room to the carriageway's edges and heading to the lan
 fence's inputs), the yaw rates each lateral rule alone would leave open (``fence_open``,
 ``route_open``, ``side_open`` — the steering rule's fewest-conflict set; each as the
 smallest, the largest and how many, rad/s), those every rule together left (``open``),
+the steering rule's conflict count per yaw rate within ±0.5 rad/s (``side_counts``),
 the action sampled, and the boxes near it in its
 frame (x ahead, y left, m; heading deg; speed m/s; within 40 m ahead or behind and 5 m
 beside). Read it beside a collision of ``trace_releases``: which rule let it through.
@@ -29,6 +30,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 from bench_kinematics import emit, machine  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1]
+COUNTS_WITHIN = 0.5  # the steering rule's conflict counts of the yaw rates within this, rad/s
 
 
 def _boxes(ts, k: int) -> list[list[float]]:
@@ -46,10 +48,11 @@ def _view(sim, vid: str, k: int, logits, ts, cfg, vocab, fence) -> dict:
     """One decision of car ``vid`` (row ``k``): see the module docstring."""
     from kigras_sumo.lane_fence import fence_mask
     from kigras_sumo.route_guard import off_route
-    from kigras_sumo.side_guard import steering_conflicts
+    from kigras_sumo.side_guard import steering_counts
 
     w, one = vocab.yaw_rate_values, ts.rows(slice(k, k + 1))
-    side = steering_conflicts(one, w, cfg.steer_margin_m)[0].numpy()
+    count = steering_counts(one, w, cfg.steer_margin_m)[0].numpy()
+    side = count > count.min()
     route = off_route(one, w, cfg.route_margin_m, cfg.route_heading_deg, cfg.route_horizon_s,
                       cfg.route_tolerance_m)[0].numpy()
     v = one.agent_velocity[:, 0, 0].astype(float)
@@ -61,7 +64,10 @@ def _view(sim, vid: str, k: int, logits, ts, cfg, vocab, fence) -> dict:
             "lateral_m": round(sim.vehicle.getLateralLanePosition(vid), 2),
             "fence": None if fence is None else [round(float(f[k]), 3) for f in fence],
             "fence_open": _span(w[~fenced]), "route_open": _span(w[~route]),
-            "side_open": _span(w[~side]), "open": _span(open_all), "boxes": _boxes(ts, k)}
+            "side_open": _span(w[~side]), "open": _span(open_all),
+            "side_counts": {f"{x:+.2f}": int(c) for x, c in zip(w, count, strict=True)
+                            if abs(x) <= COUNTS_WITHIN + 1e-9},
+            "boxes": _boxes(ts, k)}
 
 
 def _span(yaw: np.ndarray) -> list[float]:
