@@ -6,9 +6,10 @@ A decision is what the simulator asks of the model for one vehicle every 0.5 s: 
 token set from the world, fuse the scene, one cached temporal step, sample an action. The
 script reports decisions/s per batch size, the model's FLOPs per decision (torch's flop
 counter, taught the CPU attention kernel it does not know, counted on one thread), the fp32
-GEMM FLOP/s of this machine measured in the same run, and the ratio of the model's
-achieved FLOP/s to that roofline. Decisions use torch's threads (``OMP_NUM_THREADS``; the
-encoder's chunks, the guard's rows and the nucleus sort run on them side by side).
+GEMM FLOP/s of this machine measured in the same run (the best of five timings, before
+and after the batches), and the ratio of the model's achieved FLOP/s to that roofline.
+Decisions use torch's threads (``OMP_NUM_THREADS``; the encoder's chunks, the guard's rows
+and the nucleus sort run on them side by side).
 ``--guard``: with the safety guard (all its token-side rules) between the forward and the
 sampling, as ``run --guard`` decides.
 """
@@ -37,13 +38,19 @@ from kigras_sumo.sampling import SamplingConfig, sample  # noqa: E402
 from kigras_sumo.tokens import StaticMap, build_tokens  # noqa: E402
 
 
-def gemm_flops(n: int = 2048, repeat: int = 10) -> float:
+def gemm_flops(n: int = 2048, repeat: int = 4, trials: int = 5) -> float:
+    """fp32 FLOP/s of an n × n product on torch's threads: the best of ``trials`` timings
+    of ``repeat`` products — the roofline is what the machine can do, and one timing
+    swung 116–154 GFLOP/s between two runs of the same day (2026-12-19)."""
     a, b = torch.randn(n, n), torch.randn(n, n)
     a @ b
-    t = time.perf_counter()
-    for _ in range(repeat):
-        a @ b
-    return 2 * n**3 * repeat / (time.perf_counter() - t)
+    best = 0.0
+    for _ in range(trials):
+        t = time.perf_counter()
+        for _ in range(repeat):
+            a @ b
+        best = max(best, 2 * n**3 * repeat / (time.perf_counter() - t))
+    return best
 
 
 @torch.inference_mode()
@@ -105,7 +112,7 @@ def main() -> int:
     signals = lane_signals(net, {})
     rng = np.random.default_rng(0)
     gen = torch.Generator().manual_seed(0)
-    roof = gemm_flops()
+    roof = gemm_flops()  # measured again after the batches; the higher of the two counts
     rows = []
     for b in map(int, args.batches.split(",")):
         world = random_world(net.roadmap, max(b, 500), rng)
@@ -122,10 +129,14 @@ def main() -> int:
         el = (time.perf_counter() - t) / n
         fl = flops_per_decision(model, cache, call)
         rows.append({"batch": b, "decisions_per_s": b / el, "seconds_per_call": el,
-                     "flops_per_decision": fl, "achieved_flops": fl * b / el,
-                     "roofline_fraction": fl * b / el / roof})
-        print(f"batch {b:5d}: {b / el:9.0f} decisions/s, {fl / 1e6:.1f} MFLOP each, "
-              f"{fl * b / el / roof:.1%} of GEMM", file=sys.stderr)
+                     "flops_per_decision": fl, "achieved_flops": fl * b / el})
+        print(f"batch {b:5d}: {b / el:9.0f} decisions/s, {fl / 1e6:.1f} MFLOP each",
+              file=sys.stderr)
+    roof = max(roof, gemm_flops())
+    for r in rows:
+        r["roofline_fraction"] = r["achieved_flops"] / roof
+        print(f"batch {r['batch']:5d}: {r['roofline_fraction']:.1%} of the GEMM roofline "
+              f"({roof / 1e9:.1f} GFLOP/s)", file=sys.stderr)
     result = {"machine": machine(), "model": which, "threads": torch.get_num_threads(),
               "guard": args.guard,
               "gemm_fp32_flops": roof, "rows": rows}
