@@ -28,8 +28,8 @@ import torch
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from bench_kinematics import emit, machine  # noqa: E402
+from trace_releases import start_scenario  # noqa: E402
 
-ROOT = Path(__file__).resolve().parents[1]
 COUNTS_WITHIN = 0.5  # the steering rule's conflict counts of the yaw rates within this, rad/s
 
 
@@ -77,15 +77,10 @@ def _span(yaw: np.ndarray) -> list[float]:
 
 def trace_guard(scenario: str, vid: str, t0: float, t1: float, seed: int, takeover: float,
                 sublane: float) -> list[dict]:
-    import libsumo as sim
-
     import kigras_sumo.sumo.controller as controller
     from kigras_sumo.guard import GuardConfig
-    from kigras_sumo.sumo.run import COLLISIONS, sublane_args
 
-    cfg = ROOT / "scenarios" / scenario / f"{scenario}.sumocfg"
-    sim.start(["sumo", "-c", str(cfg), "--seed", str(seed), "--no-step-log", "true",
-               "--no-warnings", "true", *COLLISIONS, *sublane_args(sublane)])
+    sim = start_scenario(scenario, seed, sublane)
     ctl = controller.attach(sim, guard=GuardConfig(), fraction=takeover, seed=seed)
     rows, plain = [], controller.guard_logits
 

@@ -96,6 +96,20 @@ def _who(ctl, vid: str) -> str:
     return "L" if vid in ctl.driven else "H" if vid in ctl.paused else "S"
 
 
+def start_scenario(scenario: str, seed: int, sublane: float | None,
+                   extra: tuple[str, ...] = ()):
+    """libsumo started on ``scenarios/<scenario>`` as ``kigras-sumo run`` starts it
+    (collision checks, sublanes of ``sublane`` m, None: whole lanes), quiet; returns it."""
+    import libsumo as sim
+
+    from kigras_sumo.sumo.run import COLLISIONS, sublane_args
+
+    cfg = ROOT / "scenarios" / scenario / f"{scenario}.sumocfg"
+    sim.start(["sumo", "-c", str(cfg), "--seed", str(seed), "--no-step-log", "true",
+               "--no-warnings", "true", *COLLISIONS, *sublane_args(sublane), *extra])
+    return sim
+
+
 def trace(scenario: str, end: float, guard: bool, seed: int, takeover: float,
           extra: tuple[str, ...] = (), options: dict | None = None,
           sublane: float | None = None, approach: bool = True) -> dict:
@@ -103,15 +117,10 @@ def trace(scenario: str, end: float, guard: bool, seed: int, takeover: float,
     ``sublane``: SUMO's lateral resolution (m; None: whole lanes); ``approach``: keep the
     per-step snapshots of every vehicle for the collisions' ``before`` (the cost of long
     traces: off makes an hour of the freeway several times faster)."""
-    import libsumo as sim
-
     from kigras_sumo.guard import GuardConfig
     from kigras_sumo.sumo.controller import attach
-    from kigras_sumo.sumo.run import COLLISIONS, sublane_args
 
-    cfg = ROOT / "scenarios" / scenario / f"{scenario}.sumocfg"
-    sim.start(["sumo", "-c", str(cfg), "--seed", str(seed), "--no-step-log", "true",
-               "--no-warnings", "true", *COLLISIONS, *sublane_args(sublane), *extra])
+    sim = start_scenario(scenario, seed, sublane, extra)
     fields = set(GuardConfig.__dataclass_fields__)
     opts = options or {}
     cfg_guard = GuardConfig(**{k: v for k, v in opts.items() if k in fields})
