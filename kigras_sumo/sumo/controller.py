@@ -46,6 +46,12 @@ from kigras_sumo.sumo.takeover import Counters, Driven, TakeoverConfig
 from kigras_sumo.sumo.world import read_agents, read_signals, route_mask
 from kigras_sumo.tokens import StaticMap, build_tokens
 
+# How far (m) SUMO looks for a lane to put a moved vehicle on. moveToXY scores every lane
+# of every edge within this radius (default 100 m): in the bench city that is 60 µs a
+# call, at 10 m 20 µs. A driven vehicle is released once 2 m off the road, so its front
+# bumper is always within a few metres of some lane's centre line.
+MATCH_RADIUS_M = 10.0
+
 
 class KigrasController:
     """Drives the selected vehicles of ``sim`` (the libsumo or traci module) with ``model``.
@@ -276,7 +282,8 @@ class KigrasController:
         angle = yaw_to_sumo_angle(state[:, 2])
         for (vid, _), (x, y), a in zip(cars, front.tolist(), angle.tolist(), strict=True):
             try:
-                self.sim.vehicle.moveToXY(vid, "", -1, x, y, a, keepRoute=2)
+                self.sim.vehicle.moveToXY(vid, "", -1, x, y, a, keepRoute=2,
+                                          matchThreshold=MATCH_RADIUS_M)
             except Exception:  # noqa: BLE001 - one vehicle's failure releases only it
                 self.release(vid, "error")
 
