@@ -298,7 +298,8 @@ def _run_run(args: argparse.Namespace) -> int:
           f"{s['teleports']}")
     done = s["route_completion"]
     if s["guard"]:
-        print(f"guard: intervened in {s['guarded_decisions']} of {s['decisions']} decisions")
+        print(f"guard: intervened in {s['guarded_decisions']} of {s['decisions']} decisions"
+              f"; looked again at {s['second_looks']}, {s['redrawn_decisions']} drawn again")
     print(f"releases {s['releases']}; route completion "
           f"{'n/a' if done is None else f'{100 * done:.0f} %'} of finished takeovers")
     if s["interrupted"]:

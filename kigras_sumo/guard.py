@@ -79,6 +79,8 @@ class GuardConfig:
     keep_up_margin: float = 2.0  # … this much above its own (m/s): no acceleration below
     keep_up_below: float = 10.0  # … keep_up_accel (m/s²); 0 turns the rule off
     lane_fence: bool = True  # where the carriageway is known (SUMO): stay on it (lane_fence)
+    cut_in_s: float = 1.0  # a box moving into the corridor within this is a leader (0: off)
+    second_look: bool = True  # learned neighbours by their chosen actions (joint_guard)
 
     def __post_init__(self) -> None:
         if not (self.decel > 0 and self.reaction_s > 0 and self.min_gap >= 0
@@ -91,11 +93,13 @@ class GuardConfig:
                 and self.curve_lateral_accel > 0 and self.curve_decel > 0
                 and self.restart_below >= 0 and self.restart_clear > 0
                 and self.min_turn_radius_m >= 0 and self.keep_up_accel >= 0
-                and self.keep_up_margin > 0 and self.keep_up_below >= 0):
+                and self.keep_up_margin > 0 and self.keep_up_below >= 0
+                and self.cut_in_s >= 0):
             raise ValueError("GuardConfig: route_margin_m > 0, 0 < route_heading_deg ≤ 180, "
                              f"route_horizon_s ≥ {DT_MODEL}, route_tolerance_m ≥ 0, curve_* > 0, "
                              "restart_below ≥ 0, restart_clear > 0, min_turn_radius_m ≥ 0, "
-                             "keep_up_accel ≥ 0, keep_up_margin > 0, keep_up_below ≥ 0")
+                             "keep_up_accel ≥ 0, keep_up_margin > 0, keep_up_below ≥ 0, "
+                             "cut_in_s ≥ 0")
 
 
 def leader_ahead(ts: TokenSet, corridor_m: float, cfg: GuardConfig | None = None,
@@ -112,9 +116,11 @@ def leader_ahead(ts: TokenSet, corridor_m: float, cfg: GuardConfig | None = None
     corridor and held the car beside it — measured at the freeway's merge, where cars
     stood "behind" the ones beside them and the jam began.)
 
-    With ``cfg``, a box heading more than ``same_direction_deg`` away from the target
-    (crossing, turning, oncoming: at a junction the straight corridor meets them all)
-    counts only when it is imminent, within speed · ``imminent_s`` + 5 m. ``shapes``:
+    With ``cfg``, a box of the same direction that is moving into the corridor counts
+    already (:func:`_cutting_in`, ``cut_in_s``), and a box heading more than
+    ``same_direction_deg`` away from the target (crossing, turning, oncoming: at a
+    junction the straight corridor meets them all) counts only when it is imminent,
+    within speed · ``imminent_s`` + 5 m. ``shapes``:
     :func:`~kigras_sumo.side_guard.box_shapes` of ``ts`` if already computed."""
     ego = ts.agent_vectors[:, 0, :, :2]  # (B, 4, 2) corners, axis-aligned in its frame
     half_len = np.abs(ego[..., 0]).max(-1)[:, None]
@@ -126,6 +132,8 @@ def leader_ahead(ts: TokenSet, corridor_m: float, cfg: GuardConfig | None = None
     cy = centre[..., 1, None] + along * np.sin(heading)[..., None]
     r = 0.5 * width[..., None]
     hit = (np.abs(cy) < half_wid + r) & (cx + r > 0.0)  # (B, K, C)
+    if cfg is not None and cfg.cut_in_s > 0:
+        hit |= _cutting_in(ts, cy, half_wid + r, heading, cfg) & (cx + r > 0.0)
     # a box whose centre is behind ours is no leader, even with its nose in our corridor:
     # two cars side by side, each angled towards the other, otherwise each wait for the
     # other for ever (measured on the freeway: queues of such pairs standing 90–114 s)
@@ -141,6 +149,23 @@ def leader_ahead(ts: TokenSet, corridor_m: float, cfg: GuardConfig | None = None
     rows = np.arange(len(k))
     v_lead = np.maximum(ts.agent_velocity[rows, 1 + k, 0].astype(np.float64), 0.0)
     return gap[rows, k], np.where(np.isfinite(gap[rows, k]), v_lead, 0.0)
+
+
+def _cutting_in(ts: TokenSet, cy: np.ndarray, reach: np.ndarray, heading: np.ndarray,
+                cfg: GuardConfig) -> np.ndarray:
+    """(B, K, C) bool: circles (lateral places ``cy`` (B, K, C), m) of boxes going the
+    target's way that their sideways motion brings within ``reach`` of its axis at 0.5 s
+    steps up to ``cfg.cut_in_s`` — a car changing into the target's lane is its leader
+    before it gets there, at today's gap. Measured on the freeway (30 min, seed 3): two
+    of five collisions were learned cars running into a learned car that had cut in
+    2.5–7 m ahead; the corridor saw it only once it was in, too late to brake."""
+    vy = ts.agent_velocity[:, 1:, 1].astype(np.float64)[..., None]  # (B, K, 1) m/s
+    same = (np.cos(heading) >= np.cos(np.radians(cfg.same_direction_deg)))[..., None]
+    steps = np.arange(DT_MODEL, cfg.cut_in_s + 1e-9, DT_MODEL)
+    into = np.zeros(cy.shape, bool)
+    for t in steps:
+        into |= np.abs(cy + vy * t) < reach
+    return into & same
 
 
 def safe_speed(gap: np.ndarray, v_lead: np.ndarray, cfg: GuardConfig) -> np.ndarray:

@@ -18,8 +18,9 @@ import torch
 
 from kigras_sumo.actions import ActionVocab
 from kigras_sumo.constants import DT_LOG, LOG_SMOOTHING_S, LOG_STEPS_PER_ACTION
-from kigras_sumo.guard import GuardConfig, guard_logits
+from kigras_sumo.guard import GuardConfig
 from kigras_sumo.inverse import ActionLabels, infer_actions
+from kigras_sumo.joint_guard import guarded_sample
 from kigras_sumo.kinematics import ctra_step
 from kigras_sumo.kvcache import TemporalCache
 from kigras_sumo.model import KigrasModel, StepBatch
@@ -139,9 +140,9 @@ def rollout(model: KigrasModel, scene: Scene, static: StaticMap,
         worlds = [base.with_states(driven, state[i * d:(i + 1) * d]) for i in range(r)]
         ts = _tokens(worlds, driven, static, scene, t)
         logits = cache.step(model, model.encode(token_batch(ts, prev))[:, 0], rows)
-        if cfg.guard is not None:
-            logits, _ = guard_logits(logits, ts, cfg.guard, vocab)
-        prev = sample(logits, cfg.sampling, gen)
+        prev = (sample(logits, cfg.sampling, gen) if cfg.guard is None else guarded_sample(
+            logits, ts, cfg.guard, vocab, cfg.sampling, gen, state,
+            _slot_rows(ts, driven, len(tr.valid), r)).actions)
         tokens.append(prev.numpy())
         u = vocab.decode(prev.numpy())
         for s in range(min(LOG_STEPS_PER_ACTION, tr.num_steps - 1 - t)):
@@ -149,6 +150,17 @@ def rollout(model: KigrasModel, scene: Scene, static: StaticMap,
             out[:, t - c + s + 1] = state
     return RolloutResult(out.reshape(r, d, -1, 4), driven,
                          np.stack(tokens, -1).reshape(r, d, -1), c)
+
+
+def _slot_rows(ts: TokenSet, driven: np.ndarray, agents: int, r: int) -> np.ndarray:
+    """(R · D, Ka) the batch row of each slot's agent where it is driven (−1 where not):
+    rows are rollout-major, and each rollout's slots index its own world."""
+    d = len(driven)
+    position = np.full(agents, -1)
+    position[driven] = np.arange(d)
+    pos = np.where(ts.agent_index >= 0, position[np.maximum(ts.agent_index, 0)], -1)
+    rollout_of = np.repeat(np.arange(r), d)[:, None]
+    return np.where(pos >= 0, rollout_of * d + pos, -1)
 
 
 def _rep(ts: TokenSet, r: int) -> TokenSet:

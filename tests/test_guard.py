@@ -297,3 +297,16 @@ def test_near_a_diverge_the_lanes_two_changes_from_the_route_are_off_it():
         sim.simulationStep()
         assert strategic_off(sim, "early", 150.0) == ["BC_5"]  # 5 changes · 150 m > 656 m
         assert strategic_off(sim, "late", 150.0) == ["BC_2", "BC_3", "BC_4", "BC_5"]
+
+
+def test_a_car_cutting_in_ahead_is_a_leader_before_it_is_in_the_lane():
+    # ego at 25 m/s; 12 m ahead in the next lane (3.2 m left), a car at 18 m/s
+    def gap(heading: float, cfg=GuardConfig()) -> float:
+        world = _world([[0, 0], [12, 3.2]], [0, heading], [25, 18])
+        return float(leader_ahead(_tokens(world), cfg.corridor_m, cfg)[0][0])
+    cut_in = -np.arcsin(1.8 / 18)  # 1.8 m/s towards the ego's lane: in it within 1 s
+    assert np.isfinite(gap(cut_in)) and gap(cut_in) < 8.0
+    assert np.isinf(gap(0.0))  # keeping its lane
+    assert np.isinf(gap(-cut_in))  # moving away
+    assert np.isinf(gap(-np.arcsin(0.5 / 18)))  # drifting: not in the corridor within 1 s
+    assert np.isinf(gap(cut_in, GuardConfig(cut_in_s=0.0)))  # the rule off

@@ -28,8 +28,10 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 from bench_kinematics import emit, machine  # noqa: E402
 from bench_tokens import make_grid, random_world  # noqa: E402
 
+from kigras_sumo.actions import ActionVocab  # noqa: E402
 from kigras_sumo.data.sumo_network import lane_signals, read_network  # noqa: E402
-from kigras_sumo.guard import GuardConfig, guard_logits  # noqa: E402
+from kigras_sumo.guard import GuardConfig  # noqa: E402
+from kigras_sumo.joint_guard import guarded_sample, slot_rows_of  # noqa: E402
 from kigras_sumo.kvcache import TemporalCache  # noqa: E402
 from kigras_sumo.load import load_model  # noqa: E402
 from kigras_sumo.model import KigrasModel, ModelConfig  # noqa: E402
@@ -58,9 +60,13 @@ def decide(model, cache, world, targets, static, signals, route, prev, gen, guar
     ts = build_tokens(world, targets, static, signals, route)
     h = model.encode(token_batch(ts, prev))[:, 0]
     logits = cache.step(model, h, torch.from_numpy(targets))
-    if guard is not None:
-        logits, _ = guard_logits(logits, ts, guard)
-    return sample(logits, SamplingConfig(), gen)
+    if guard is None:
+        return sample(logits, SamplingConfig(), gen)
+    batch_row = np.full(len(world.valid), -1)  # every target is learned: the second look
+    batch_row[targets] = np.arange(len(targets))  # sees the others' plans
+    state = np.column_stack([world.xy[targets], world.yaw[targets], world.speed[targets]])
+    return guarded_sample(logits, ts, guard, ActionVocab(), SamplingConfig(), gen, state,
+                          slot_rows_of(ts, batch_row)).actions
 
 
 def _count_cpu_attention() -> None:

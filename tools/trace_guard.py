@@ -78,27 +78,33 @@ def _span(yaw: np.ndarray) -> list[float]:
 def trace_guard(scenario: str, vid: str, t0: float, t1: float, seed: int, takeover: float,
                 sublane: float) -> list[dict]:
     import kigras_sumo.sumo.controller as controller
-    from kigras_sumo.guard import GuardConfig
+    from kigras_sumo.guard import GuardConfig, guard_logits
 
     sim = start_scenario(scenario, seed, sublane)
     ctl = controller.attach(sim, guard=GuardConfig(), fraction=takeover, seed=seed)
-    rows, plain = [], controller.guard_logits
+    rows, plain = [], controller.guarded_sample
 
-    def watched(logits, ts, cfg, vocab, leaders=None, fence=None):
-        out = plain(logits, ts, cfg, vocab, leaders, fence)
+    def watched(logits, ts, cfg, vocab, sampling, generator, state, slot_rows, leaders=None,
+                fence=None):
         vids = list(ctl.driven)  # the order of the controller's batch
         if t0 <= sim.simulation.getTime() <= t1 and vid in vids:
-            rows.append(_view(sim, vid, vids.index(vid), out[0], ts, cfg, vocab, fence))
-        return out
+            k = vids.index(vid)  # the guard's rules see a target's own row only
+            one = lambda arrays: None if arrays is None else tuple(a[k:k + 1] for a in arrays)  # noqa: E731
+            out, _ = guard_logits(logits[k:k + 1], ts.rows(slice(k, k + 1)), cfg, vocab,
+                                  one(leaders), one(fence))
+            rows.append(_view(sim, vid, 0, out, ts.rows(slice(k, k + 1)), cfg, vocab,
+                              one(fence)))
+        return plain(logits, ts, cfg, vocab, sampling, generator, state, slot_rows, leaders,
+                     fence)
 
-    controller.guard_logits = watched
+    controller.guarded_sample = watched
     try:
         while sim.simulation.getTime() < t1 - 1e-9:
             sim.simulationStep()
             if rows and "action" not in rows[-1] and vid in ctl.driven:
                 rows[-1]["action"] = [round(float(a), 2) for a in ctl.driven[vid].action]
     finally:
-        controller.guard_logits = plain
+        controller.guarded_sample = plain
         ctl.detach()
         sim.close()
     return rows

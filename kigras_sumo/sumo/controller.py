@@ -27,7 +27,8 @@ from kigras_sumo.actions import ActionVocab
 from kigras_sumo.constants import DT_MODEL
 from kigras_sumo.data.sumo_network import SumoNetwork
 from kigras_sumo.geometry import centre_to_front, yaw_to_sumo_angle
-from kigras_sumo.guard import GuardConfig, guard_logits
+from kigras_sumo.guard import GuardConfig
+from kigras_sumo.joint_guard import guarded_sample, slot_rows_of
 from kigras_sumo.kinematics import ctra_step
 from kigras_sumo.kvcache import TemporalCache
 from kigras_sumo.rollout import token_batch
@@ -247,31 +248,32 @@ class KigrasController:
         with torch.inference_mode():
             h = self.model.encode(token_batch(ts, self.prev[slots]))[:, 0]
             logits = self.cache.step(self.model, h, slots)
-            if self.guard is not None:
-                logits, removed = guard_logits(logits, ts, self.guard, self.vocab,
-                                               self._leaders(vids, world, index),
-                                               self._fence(vids))
-                self.counters.guarded += int((removed >= 0.01).sum())
-            act = sample(logits, self.sampling, self._gen)
+            if self.guard is None:
+                act = sample(logits, self.sampling, self._gen)
+            else:
+                act = self._guarded(logits, ts, vids, world, index, rows)
         self.prev[slots] = act
         u = self.vocab.decode(act.numpy())
         for k, v in enumerate(vids):
             self.driven[v].action = u[k]
         self.counters.decisions += len(vids)
 
-    def _leaders(self, vids: list[str], world, index: dict[str, int]):
-        """What the guard must stop for beyond the tokens (:mod:`guard_inputs`)."""
+    def _guarded(self, logits, ts, vids: list[str], world, index: dict[str, int], rows):
+        """Actions (B,) drawn under the guard (:func:`~kigras_sumo.joint_guard.guarded_sample`)
+        with what it learns from SUMO beyond the tokens (:mod:`guard_inputs`): leaders along
+        the lanes and the lines to stop at, and the carriageway's edges."""
         steps = [self.driven[v].route_step for v in vids] if self.takeover.lane_end_s else None
-        return sumo_leaders(self.sim, vids, world, index, steps, self.guard.decel,
-                            (self._links, self._leads_to))
-
-    def _fence(self, vids: list[str]) -> tuple[np.ndarray, ...] | None:
-        """Room to the carriageway's edges (m), heading to the lane (rad) and the lane's
-        curvature (1/m) per vehicle."""
-        if not self.guard.lane_fence:
-            return None
-        return carriageway_fence(self.sim, vids, [self.driven[v].width for v in vids],
-                                 self._carriage)
+        leaders = sumo_leaders(self.sim, vids, world, index, steps, self.guard.decel,
+                               (self._links, self._leads_to))
+        fence = (carriageway_fence(self.sim, vids, [self.driven[v].width for v in vids],
+                                   self._carriage) if self.guard.lane_fence else None)
+        batch_row = np.full(len(world.valid), -1)
+        batch_row[rows] = np.arange(len(rows))
+        draw = guarded_sample(logits, ts, self.guard, self.vocab, self.sampling, self._gen,
+                              np.stack([self.driven[v].state for v in vids]),
+                              slot_rows_of(ts, batch_row), leaders, fence)
+        self.counters.count_guard(draw)
+        return draw.actions
 
     def _move(self) -> None:
         if not self.driven:

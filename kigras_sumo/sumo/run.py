@@ -134,4 +134,5 @@ def _counts(ctl: KigrasController, wall: float) -> dict:
             "junction_handoffs": c.handoffs, "decisions": c.decisions,
             "decisions_per_s": c.decisions / wall if wall > 0 else None,
             "releases": dict(c.releases), "controller_errors": c.errors,
-            "guarded_decisions": c.guarded}
+            "guarded_decisions": c.guarded, "second_looks": c.second_looks,
+            "redrawn_decisions": c.redrawn}

@@ -80,7 +80,15 @@ class Counters:
     releases: Counter = field(default_factory=Counter)
     errors: int = 0
     guarded: int = 0  # decisions where the guard removed ≥ 1 % of the model's probability
+    second_looks: int = 0  # decisions looked at again with the neighbours' plans …
+    redrawn: int = 0  # … and drawn again (kigras_sumo.joint_guard)
     route_m: dict = field(default_factory=dict)
+
+    def count_guard(self, draw) -> None:
+        """Add one guarded decision round (a :class:`~kigras_sumo.joint_guard.GuardedDraw`)."""
+        self.guarded += draw.guarded
+        self.second_looks += draw.looked
+        self.redrawn += draw.redrawn
 
     @property
     def ids(self):

@@ -1,0 +1,133 @@
+"""The guard's second look: learned neighbours by the actions they chose, not by their
+velocity.
+
+Every driven car decides at the same instant (one batched forward every 0.5 s) and each
+sees the others as boxes at constant velocity: two learned cars may start into the same
+gap at the same decision, or one brake hard just after another cut in ahead of it, and
+neither knows the other's choice before the next decision. Measured on the freeway (30
+min, seed 3, ``docs/trace_freeway_1800_s3_s10.json``): three of five collisions with
+learned cars were between two of them.
+
+So after sampling, each learned car's chosen action is held for PLAN_S (CTRA) and its
+mean velocity over that time replaces its box's velocity in the other learned cars'
+tokens; the guard looks again at the targets with a neighbour whose plan differs from
+its velocity by more than PLAN_DIFF_MPS, and a target whose sampled action that second
+look removes draws again from what it leaves. Who looks second is not who yields
+first: every target sees every neighbour's first choice (a target that draws again is
+seen by its first one) — one round, no iteration.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass, replace
+
+import numpy as np
+import torch
+
+from kigras_sumo.actions import ActionVocab
+from kigras_sumo.guard import GuardConfig, guard_logits
+from kigras_sumo.kinematics import ctra_step
+from kigras_sumo.sampling import SamplingConfig, sample
+from kigras_sumo.tokens import TokenSet
+
+PLAN_S = 1.0  # a chosen action held this long gives the mean velocity others see (s)
+PLAN_DIFF_MPS = 0.25  # a neighbour's plan this far from its velocity: look again (m/s)
+
+
+def planned_velocity(state: np.ndarray, action: np.ndarray, horizon: float = PLAN_S
+                     ) -> np.ndarray:
+    """(B, 2) mean velocity (m/s, world frame) over ``horizon`` s of cars in ``state``
+    (B, 4: x, y, yaw, v) holding ``action`` (B, 2: a m/s², ω rad/s), CTRA."""
+    end = ctra_step(state, action, horizon)
+    return (end[:, :2] - state[:, :2]) / horizon
+
+
+def with_plans(ts: TokenSet, slot_rows: np.ndarray, plan: np.ndarray, yaw: np.ndarray
+               ) -> tuple[TokenSet, np.ndarray]:
+    """``ts`` (B targets) with the velocity of every other box that is a learned car
+    replaced by its plan, and (B,) bool: which targets have a box whose plan differs from
+    its velocity by more than PLAN_DIFF_MPS. ``slot_rows`` (B, Ka) int: the batch row of
+    each slot's car (−1: not learned; slot 0, the target itself, is left alone);
+    ``plan`` (B, 2) m/s world frame (:func:`planned_velocity`); ``yaw`` (B,) rad, each
+    target's heading (its frame)."""
+    learned = slot_rows >= 0
+    learned[:, 0] = False
+    world = plan[np.maximum(slot_rows, 0)]  # (B, Ka, 2)
+    c, s = np.cos(yaw)[:, None], np.sin(yaw)[:, None]
+    framed = np.stack([c * world[..., 0] + s * world[..., 1],
+                       -s * world[..., 0] + c * world[..., 1]], -1).astype(np.float32)
+    velocity = np.where(learned[..., None], framed, ts.agent_velocity)
+    differs = np.abs(velocity - ts.agent_velocity).max(-1) > PLAN_DIFF_MPS  # (B, Ka)
+    return replace(ts, agent_velocity=velocity), (differs & learned).any(-1)
+
+
+def slot_rows_of(ts: TokenSet, batch_row: np.ndarray) -> np.ndarray:
+    """(B, Ka) the batch row of each slot's agent: ``batch_row`` maps a world index to
+    its row in the batch of targets (−1: not a target); padding slots −1."""
+    index = ts.agent_index
+    return np.where(index >= 0, batch_row[np.maximum(index, 0)], -1)
+
+
+def second_look(logits: torch.Tensor, act: torch.Tensor, ts: TokenSet, slot_rows: np.ndarray,
+                state: np.ndarray, guard: Callable[[np.ndarray, TokenSet, torch.Tensor],
+                                                   torch.Tensor],
+                sampling: SamplingConfig, generator: torch.Generator | None = None,
+                vocab: ActionVocab = ActionVocab()) -> tuple[torch.Tensor, int, int]:
+    """The actions (B,) after the second look (module docstring), how many targets it
+    looked at and how many drew again. ``logits`` (B, A): the model's, unguarded;
+    ``act`` (B,): drawn from the guarded ones; ``state`` (B, 4) the targets now;
+    ``guard(rows, ts_rows, logits_rows)`` → those rows' guarded logits (the caller's
+    guard with its own inputs for those rows)."""
+    plan = planned_velocity(state, vocab.decode(act.numpy()))
+    planned, differs = with_plans(ts, slot_rows, plan, state[:, 2])
+    rows = np.nonzero(differs)[0]
+    if not len(rows):
+        return act, 0, 0
+    masked = guard(rows, planned.rows(rows), logits[torch.as_tensor(rows)])
+    taken = torch.as_tensor(rows)
+    removed = torch.isinf(masked.gather(1, act[taken][:, None]))[:, 0]
+    if not bool(removed.any()):
+        return act, len(rows), 0
+    act = act.clone()
+    act[taken[removed]] = sample(masked[removed], sampling, generator)
+    return act, len(rows), int(removed.sum())
+
+
+def subset_guard(cfg: GuardConfig, vocab: ActionVocab,
+                 leaders: tuple[np.ndarray, ...] | None = None,
+                 fence: tuple[np.ndarray, ...] | None = None
+                 ) -> Callable[[np.ndarray, TokenSet, torch.Tensor], torch.Tensor]:
+    """:func:`second_look`'s ``guard``: :func:`~kigras_sumo.guard.guard_logits` of some
+    rows, with those rows of the batch's ``leaders`` and ``fence`` (None: none)."""
+    take = lambda arrays, r: None if arrays is None else tuple(a[r] for a in arrays)  # noqa: E731
+    return lambda rows, ts_rows, logits_rows: guard_logits(
+        logits_rows, ts_rows, cfg, vocab, take(leaders, rows), take(fence, rows))[0]
+
+
+@dataclass(frozen=True)
+class GuardedDraw:
+    """The actions (B,) drawn under the guard, and how many targets it touched."""
+
+    actions: torch.Tensor
+    guarded: int  # whose model probability the rules cut by 1 % or more
+    looked: int  # looked at again with their neighbours' plans …
+    redrawn: int  # … and drawn again
+
+
+def guarded_sample(logits: torch.Tensor, ts: TokenSet, cfg: GuardConfig, vocab: ActionVocab,
+                   sampling: SamplingConfig, generator: torch.Generator | None,
+                   state: np.ndarray, slot_rows: np.ndarray,
+                   leaders: tuple[np.ndarray, ...] | None = None,
+                   fence: tuple[np.ndarray, ...] | None = None) -> GuardedDraw:
+    """Draw from the guarded ``logits`` (B, A) (:func:`~kigras_sumo.guard.guard_logits`
+    with ``leaders`` and ``fence``), then — ``cfg.second_look`` — look again
+    (:func:`second_look`; ``state`` (B, 4) the targets now, ``slot_rows``
+    :func:`slot_rows_of`). The one way both SUMO and the NGSIM rollouts decide."""
+    masked, removed = guard_logits(logits, ts, cfg, vocab, leaders, fence)
+    act, looked, redrawn = sample(masked, sampling, generator), 0, 0
+    if cfg.second_look:
+        act, looked, redrawn = second_look(logits, act, ts, slot_rows, state,
+                                           subset_guard(cfg, vocab, leaders, fence),
+                                           sampling, generator, vocab)
+    return GuardedDraw(act, int((removed >= 0.01).sum()), looked, redrawn)

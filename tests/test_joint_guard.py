@@ -1,0 +1,90 @@
+import numpy as np
+import pytest
+import torch
+
+from kigras_sumo.actions import ActionVocab
+from kigras_sumo.data.carfollowing import FollowingPair, pair_scene
+from kigras_sumo.guard import GuardConfig, guard_logits
+from kigras_sumo.joint_guard import (
+    planned_velocity,
+    second_look,
+    slot_rows_of,
+    subset_guard,
+    with_plans,
+)
+from kigras_sumo.sampling import SamplingConfig
+from kigras_sumo.tokens import StaticMap, WorldState, build_tokens
+from kigras_sumo.types import AgentType
+
+VOCAB = ActionVocab()
+
+
+def test_a_plan_is_the_mean_velocity_of_the_action_held():
+    state = np.array([[0.0, 0.0, np.pi / 2, 10.0]])
+    np.testing.assert_allclose(planned_velocity(state, np.array([[-2.0, 0.0]])),
+                               [[0.0, 9.0]], atol=1e-9)  # 10 → 8 m/s over 1 s, heading +y
+
+
+def _pair_tokens(gap_m: float, speed: float = 15.0):
+    """Two learned cars in one lane along +x: row 0 the follower at 0, row 1 the leader
+    ``gap_m`` ahead (centres), both at ``speed``."""
+    scene = pair_scene(FollowingPair("p", np.zeros(3), np.zeros(3), np.full(3, 50.0),
+                                     np.zeros(3), 4.5, 1.8, 4.5, 1.8))
+    world = WorldState(xy=np.array([[0.0, 0.0], [gap_m, 0.0]]), yaw=np.zeros(2),
+                       speed=np.full(2, speed), length=np.full(2, 4.5),
+                       width=np.full(2, 1.8), agent_type=np.full(2, AgentType.VEHICLE, np.int8),
+                       valid=np.ones(2, bool))
+    ts = build_tokens(world, np.array([0, 1]), StaticMap.build(scene.roadmap),
+                      scene.signals[:, 0], scene.routes[[0, 1]])
+    state = np.column_stack([world.xy, world.yaw, world.speed])
+    return ts, state
+
+
+def test_plans_replace_the_velocity_of_learned_boxes_only():
+    ts, _ = _pair_tokens(20.0)
+    rows = slot_rows_of(ts, np.array([0, 1]))
+    assert rows[0, 0] == 0 and rows[0, 1] == 1 and rows[1, 1] == 0
+    plan = np.array([[15.0, 0.0], [12.5, 1.0]])  # the leader brakes and drifts left
+    planned, differs = with_plans(ts, rows, plan, np.zeros(2))
+    np.testing.assert_allclose(planned.agent_velocity[0, 1], [12.5, 1.0])  # seen by row 0
+    np.testing.assert_allclose(planned.agent_velocity[:, 0], ts.agent_velocity[:, 0])
+    assert differs.tolist() == [True, False]  # row 1's neighbour keeps its velocity
+    not_learned = with_plans(ts, np.where(rows == 1, -1, rows), plan, np.zeros(2))
+    assert not not_learned[1].any()
+
+
+def test_a_follower_sees_the_leader_brake_it_chose_and_draws_again():
+    # 20 m apart (15.5 m gap) at 15 m/s: at constant velocity the follower may keep its
+    # speed; the leader chose to brake at 5 m/s², so holding its speed is not safe
+    ts, state = _pair_tokens(20.0)
+    cfg = GuardConfig()
+    logits = torch.zeros(2, len(VOCAB))
+    first, _ = guard_logits(logits, ts, cfg, VOCAB)
+    straight = int(np.abs(VOCAB.yaw_rate_values).argmin())
+    keep = int(VOCAB.token(int(np.abs(VOCAB.accel_values).argmin()), straight))
+    brake = int(VOCAB.token(0, straight))
+    assert torch.isfinite(first[0, keep])  # the first look lets the follower keep its speed
+    act = torch.tensor([keep, brake])
+    new, looked, redrawn = second_look(logits, act, ts, slot_rows_of(ts, np.array([0, 1])),
+                                       state, subset_guard(cfg, VOCAB),
+                                       SamplingConfig(), torch.Generator().manual_seed(0))
+    assert (looked, redrawn) == (1, 1) and int(new[1]) == brake
+    accel, _ = VOCAB.decode(new[:1].numpy())[0]
+    assert accel < 0.0
+    # the leader keeping its speed: nothing to look at again
+    same, looked, redrawn = second_look(logits, torch.tensor([keep, keep]), ts,
+                                        slot_rows_of(ts, np.array([0, 1])), state,
+                                        subset_guard(cfg, VOCAB), SamplingConfig())
+    assert (looked, redrawn) == (0, 0) and same.tolist() == [keep, keep]
+
+
+@pytest.mark.parametrize("gap_m", [40.0])
+def test_far_apart_the_second_look_changes_nothing(gap_m):
+    ts, state = _pair_tokens(gap_m)
+    straight = int(np.abs(VOCAB.yaw_rate_values).argmin())
+    keep = int(VOCAB.token(int(np.abs(VOCAB.accel_values).argmin()), straight))
+    act = torch.tensor([keep, int(VOCAB.token(0, straight))])
+    new, looked, redrawn = second_look(torch.zeros(2, len(VOCAB)), act, ts,
+                                       slot_rows_of(ts, np.array([0, 1])), state,
+                                       subset_guard(GuardConfig(), VOCAB), SamplingConfig())
+    assert looked == 1 and redrawn == 0 and torch.equal(new, act)
