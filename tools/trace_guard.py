@@ -9,7 +9,8 @@ end and, at each of the car's decisions inside the window, records its SUMO lane
 lateral place, speed, the room to the carriageway's edges and heading to the lane (the
 fence's inputs), the yaw rates each lateral rule alone would leave open (``fence_open``,
 ``route_open``, ``side_open`` — the steering rule's fewest-conflict set; each as the
-smallest, the largest and how many, rad/s), those every rule together left (``open``),
+smallest, the largest and how many, rad/s), those every rule together left (``open``;
+the first look: the second look's redraw shows only in the action),
 the steering rule's conflict count per yaw rate within ±0.5 rad/s (``side_counts``),
 the action sampled, and the boxes near it in its
 frame (x ahead, y left, m; heading deg; speed m/s; within 40 m ahead or behind and 5 m
