@@ -195,11 +195,16 @@ def guard_logits(logits: torch.Tensor, ts: TokenSet, cfg: GuardConfig,
     n = len(logits)
     if n <= BLOCK_ROWS:
         return guard_rows(logits, ts, cfg, vocab, leaders, fence)
-    take = lambda arrays, r: None if arrays is None else tuple(a[r] for a in arrays)  # noqa: E731
     parts = thread_map(lambda r: guard_rows(
-        logits[r], ts.rows(r), cfg, vocab, take(leaders, r), take(fence, r)),
+        logits[r], ts.rows(r), cfg, vocab, take_rows(leaders, r), take_rows(fence, r)),
         row_blocks(n, BLOCK_ROWS), row_workers(n, SPLIT_ROWS))
     return torch.cat([p[0] for p in parts]), torch.cat([p[1] for p in parts])
+
+
+def take_rows(arrays: tuple[np.ndarray, ...] | None, rows) -> tuple[np.ndarray, ...] | None:
+    """Those ``rows`` (slice, ints or mask) of each per-target array of the guard's
+    ``leaders`` or ``fence`` (None: none)."""
+    return None if arrays is None else tuple(a[rows] for a in arrays)
 
 
 def guard_rows(logits: torch.Tensor, ts: TokenSet, cfg: GuardConfig,

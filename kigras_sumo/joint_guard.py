@@ -26,7 +26,7 @@ import numpy as np
 import torch
 
 from kigras_sumo.actions import ActionVocab
-from kigras_sumo.guard import GuardConfig, guard_logits
+from kigras_sumo.guard import GuardConfig, guard_logits, take_rows
 from kigras_sumo.kinematics import ctra_step
 from kigras_sumo.sampling import SamplingConfig, sample
 from kigras_sumo.tokens import TokenSet
@@ -100,9 +100,8 @@ def subset_guard(cfg: GuardConfig, vocab: ActionVocab,
                  ) -> Callable[[np.ndarray, TokenSet, torch.Tensor], torch.Tensor]:
     """:func:`second_look`'s ``guard``: :func:`~kigras_sumo.guard.guard_logits` of some
     rows, with those rows of the batch's ``leaders`` and ``fence`` (None: none)."""
-    take = lambda arrays, r: None if arrays is None else tuple(a[r] for a in arrays)  # noqa: E731
     return lambda rows, ts_rows, logits_rows: guard_logits(
-        logits_rows, ts_rows, cfg, vocab, take(leaders, rows), take(fence, rows))[0]
+        logits_rows, ts_rows, cfg, vocab, take_rows(leaders, rows), take_rows(fence, rows))[0]
 
 
 @dataclass(frozen=True)

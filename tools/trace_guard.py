@@ -79,7 +79,7 @@ def _span(yaw: np.ndarray) -> list[float]:
 def trace_guard(scenario: str, vid: str, t0: float, t1: float, seed: int, takeover: float,
                 sublane: float) -> list[dict]:
     import kigras_sumo.sumo.controller as controller
-    from kigras_sumo.guard import GuardConfig, guard_logits
+    from kigras_sumo.guard import GuardConfig, guard_logits, take_rows
 
     sim = start_scenario(scenario, seed, sublane)
     ctl = controller.attach(sim, guard=GuardConfig(), fraction=takeover, seed=seed)
@@ -89,12 +89,10 @@ def trace_guard(scenario: str, vid: str, t0: float, t1: float, seed: int, takeov
                 fence=None):
         vids = list(ctl.driven)  # the order of the controller's batch
         if t0 <= sim.simulation.getTime() <= t1 and vid in vids:
-            k = vids.index(vid)  # the guard's rules see a target's own row only
-            one = lambda arrays: None if arrays is None else tuple(a[k:k + 1] for a in arrays)  # noqa: E731
-            out, _ = guard_logits(logits[k:k + 1], ts.rows(slice(k, k + 1)), cfg, vocab,
-                                  one(leaders), one(fence))
-            rows.append(_view(sim, vid, 0, out, ts.rows(slice(k, k + 1)), cfg, vocab,
-                              one(fence)))
+            k = slice(vids.index(vid), vids.index(vid) + 1)  # the rules see its row only
+            out, _ = guard_logits(logits[k], ts.rows(k), cfg, vocab, take_rows(leaders, k),
+                                  take_rows(fence, k))
+            rows.append(_view(sim, vid, 0, out, ts.rows(k), cfg, vocab, take_rows(fence, k)))
         return plain(logits, ts, cfg, vocab, sampling, generator, state, slot_rows, leaders,
                      fence)
 
