@@ -62,9 +62,12 @@ def with_plans(ts: TokenSet, slot_rows: np.ndarray, plan: np.ndarray, yaw: np.nd
     return replace(ts, agent_velocity=velocity), (differs & learned).any(-1)
 
 
-def slot_rows_of(ts: TokenSet, batch_row: np.ndarray) -> np.ndarray:
-    """(B, Ka) the batch row of each slot's agent: ``batch_row`` maps a world index to
-    its row in the batch of targets (−1: not a target); padding slots −1."""
+def slot_rows_of(ts: TokenSet, targets: np.ndarray, agents: int) -> np.ndarray:
+    """(B, Ka) the batch row of each slot's agent where it is one of ``targets`` (B,)
+    world indices of the batch's targets, in batch order, among ``agents`` in the world;
+    −1 where it is not (and in padding slots)."""
+    batch_row = np.full(agents, -1)
+    batch_row[targets] = np.arange(len(targets))
     index = ts.agent_index
     return np.where(index >= 0, batch_row[np.maximum(index, 0)], -1)
 
@@ -84,8 +87,8 @@ def second_look(logits: torch.Tensor, act: torch.Tensor, ts: TokenSet, slot_rows
     rows = np.nonzero(differs)[0]
     if not len(rows):
         return act, 0, 0
-    masked = guard(rows, planned.rows(rows), logits[torch.as_tensor(rows)])
     taken = torch.as_tensor(rows)
+    masked = guard(rows, planned.rows(rows), logits[taken])
     removed = torch.isinf(masked.gather(1, act[taken][:, None]))[:, 0]
     if not bool(removed.any()):
         return act, len(rows), 0

@@ -20,7 +20,7 @@ from kigras_sumo.actions import ActionVocab
 from kigras_sumo.constants import DT_LOG, LOG_SMOOTHING_S, LOG_STEPS_PER_ACTION
 from kigras_sumo.guard import GuardConfig
 from kigras_sumo.inverse import ActionLabels, infer_actions
-from kigras_sumo.joint_guard import guarded_sample
+from kigras_sumo.joint_guard import guarded_sample, slot_rows_of
 from kigras_sumo.kinematics import ctra_step
 from kigras_sumo.kvcache import TemporalCache
 from kigras_sumo.model import KigrasModel, StepBatch
@@ -156,9 +156,7 @@ def _slot_rows(ts: TokenSet, driven: np.ndarray, agents: int, r: int) -> np.ndar
     """(R · D, Ka) the batch row of each slot's agent where it is driven (−1 where not):
     rows are rollout-major, and each rollout's slots index its own world."""
     d = len(driven)
-    position = np.full(agents, -1)
-    position[driven] = np.arange(d)
-    pos = np.where(ts.agent_index >= 0, position[np.maximum(ts.agent_index, 0)], -1)
+    pos = slot_rows_of(ts, driven, agents)  # the position among the driven
     rollout_of = np.repeat(np.arange(r), d)[:, None]
     return np.where(pos >= 0, rollout_of * d + pos, -1)
 

@@ -42,7 +42,7 @@ def _pair_tokens(gap_m: float, speed: float = 15.0):
 
 def test_plans_replace_the_velocity_of_learned_boxes_only():
     ts, _ = _pair_tokens(20.0)
-    rows = slot_rows_of(ts, np.array([0, 1]))
+    rows = slot_rows_of(ts, np.array([0, 1]), 2)
     assert rows[0, 0] == 0 and rows[0, 1] == 1 and rows[1, 1] == 0
     plan = np.array([[15.0, 0.0], [12.5, 1.0]])  # the leader brakes and drifts left
     planned, differs = with_plans(ts, rows, plan, np.zeros(2))
@@ -65,7 +65,7 @@ def test_a_follower_sees_the_leader_brake_it_chose_and_draws_again():
     brake = int(VOCAB.token(0, straight))
     assert torch.isfinite(first[0, keep])  # the first look lets the follower keep its speed
     act = torch.tensor([keep, brake])
-    new, looked, redrawn = second_look(logits, act, ts, slot_rows_of(ts, np.array([0, 1])),
+    new, looked, redrawn = second_look(logits, act, ts, slot_rows_of(ts, np.array([0, 1]), 2),
                                        state, subset_guard(cfg, VOCAB),
                                        SamplingConfig(), torch.Generator().manual_seed(0))
     assert (looked, redrawn) == (1, 1) and int(new[1]) == brake
@@ -73,7 +73,7 @@ def test_a_follower_sees_the_leader_brake_it_chose_and_draws_again():
     assert accel < 0.0
     # the leader keeping its speed: nothing to look at again
     same, looked, redrawn = second_look(logits, torch.tensor([keep, keep]), ts,
-                                        slot_rows_of(ts, np.array([0, 1])), state,
+                                        slot_rows_of(ts, np.array([0, 1]), 2), state,
                                         subset_guard(cfg, VOCAB), SamplingConfig())
     assert (looked, redrawn) == (0, 0) and same.tolist() == [keep, keep]
 
@@ -85,6 +85,6 @@ def test_far_apart_the_second_look_changes_nothing(gap_m):
     keep = int(VOCAB.token(int(np.abs(VOCAB.accel_values).argmin()), straight))
     act = torch.tensor([keep, int(VOCAB.token(0, straight))])
     new, looked, redrawn = second_look(torch.zeros(2, len(VOCAB)), act, ts,
-                                       slot_rows_of(ts, np.array([0, 1])), state,
+                                       slot_rows_of(ts, np.array([0, 1]), 2), state,
                                        subset_guard(GuardConfig(), VOCAB), SamplingConfig())
     assert looked == 1 and redrawn == 0 and torch.equal(new, act)

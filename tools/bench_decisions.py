@@ -62,11 +62,10 @@ def decide(model, cache, world, targets, static, signals, route, prev, gen, guar
     logits = cache.step(model, h, torch.from_numpy(targets))
     if guard is None:
         return sample(logits, SamplingConfig(), gen)
-    batch_row = np.full(len(world.valid), -1)  # every target is learned: the second look
-    batch_row[targets] = np.arange(len(targets))  # sees the others' plans
+    # every target is learned: the second look sees the others' plans
     state = np.column_stack([world.xy[targets], world.yaw[targets], world.speed[targets]])
     return guarded_sample(logits, ts, guard, ActionVocab(), SamplingConfig(), gen, state,
-                          slot_rows_of(ts, batch_row)).actions
+                          slot_rows_of(ts, targets, len(world.valid))).actions
 
 
 def _count_cpu_attention() -> None:

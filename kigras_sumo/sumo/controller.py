@@ -267,11 +267,9 @@ class KigrasController:
                                (self._links, self._leads_to))
         fence = (carriageway_fence(self.sim, vids, [self.driven[v].width for v in vids],
                                    self._carriage) if self.guard.lane_fence else None)
-        batch_row = np.full(len(world.valid), -1)
-        batch_row[rows] = np.arange(len(rows))
         draw = guarded_sample(logits, ts, self.guard, self.vocab, self.sampling, self._gen,
                               np.stack([self.driven[v].state for v in vids]),
-                              slot_rows_of(ts, batch_row), leaders, fence)
+                              slot_rows_of(ts, rows, len(world.valid)), leaders, fence)
         self.counters.count_guard(draw)
         return draw.actions
 
