@@ -76,12 +76,14 @@ def second_look(logits: torch.Tensor, act: torch.Tensor, ts: TokenSet, slot_rows
                 state: np.ndarray, guard: Callable[[np.ndarray, TokenSet, torch.Tensor],
                                                    torch.Tensor],
                 sampling: SamplingConfig, generator: torch.Generator | None = None,
-                vocab: ActionVocab = ActionVocab()) -> tuple[torch.Tensor, int, int]:
+                vocab: ActionVocab = ActionVocab(), first: torch.Tensor | None = None
+                ) -> tuple[torch.Tensor, int, int]:
     """The actions (B,) after the second look (module docstring), how many targets it
     looked at and how many drew again. ``logits`` (B, A): the model's, unguarded;
-    ``act`` (B,): drawn from the guarded ones; ``state`` (B, 4) the targets now;
-    ``guard(rows, ts_rows, logits_rows)`` → those rows' guarded logits (the caller's
-    guard with its own inputs for those rows)."""
+    ``act`` (B,): drawn from ``first`` (B, A), the first look's guarded logits (None:
+    ``logits``); ``state`` (B, 4) the targets now; ``guard(rows, ts_rows, logits_rows)`` →
+    those rows' guarded logits (the caller's guard with its own inputs for those rows).
+    A target drawing again draws from what both looks leave (:func:`both_looks`)."""
     plan = planned_velocity(state, vocab.decode(act.numpy()))
     planned, differs = with_plans(ts, slot_rows, plan, state[:, 2])
     rows = np.nonzero(differs)[0]
@@ -92,9 +94,23 @@ def second_look(logits: torch.Tensor, act: torch.Tensor, ts: TokenSet, slot_rows
     removed = torch.isinf(masked.gather(1, act[taken][:, None]))[:, 0]
     if not bool(removed.any()):
         return act, len(rows), 0
+    again = taken[removed]
+    masked = masked[removed] if first is None else both_looks(first[again], masked[removed])
     act = act.clone()
-    act[taken[removed]] = sample(masked[removed], sampling, generator)
+    act[again] = sample(masked, sampling, generator)
     return act, len(rows), int(removed.sum())
+
+
+def both_looks(first: torch.Tensor, second: torch.Tensor) -> torch.Tensor:
+    """(N, A) the second look's logits ``second`` with the actions the first look removed
+    (−inf in ``first`` (N, A)) removed too — the first look saw SUMO's cars, the map and
+    the fence as the second does; where together they leave nothing, the second alone.
+    Traced on the freeway (seed 3, 1,105.5 s): a car the first look allowed only to steer
+    right was drawn again, by the second look alone, into a lane change left in front of
+    a car 15 m/s faster."""
+    both = torch.where(torch.isinf(first), first, second)
+    empty = torch.isinf(both).all(-1, keepdim=True)
+    return torch.where(empty, second, both)
 
 
 def subset_guard(cfg: GuardConfig, vocab: ActionVocab,
@@ -131,5 +147,5 @@ def guarded_sample(logits: torch.Tensor, ts: TokenSet, cfg: GuardConfig, vocab: 
     if cfg.second_look:
         act, looked, redrawn = second_look(logits, act, ts, slot_rows, state,
                                            subset_guard(cfg, vocab, leaders, fence),
-                                           sampling, generator, vocab)
+                                           sampling, generator, vocab, masked)
     return GuardedDraw(act, int((removed >= 0.01).sum()), looked, redrawn)

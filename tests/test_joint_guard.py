@@ -6,6 +6,7 @@ from kigras_sumo.actions import ActionVocab
 from kigras_sumo.data.carfollowing import FollowingPair, pair_scene
 from kigras_sumo.guard import GuardConfig, guard_logits
 from kigras_sumo.joint_guard import (
+    both_looks,
     planned_velocity,
     second_look,
     slot_rows_of,
@@ -88,3 +89,31 @@ def test_far_apart_the_second_look_changes_nothing(gap_m):
                                        slot_rows_of(ts, np.array([0, 1]), 2), state,
                                        subset_guard(GuardConfig(), VOCAB), SamplingConfig())
     assert looked == 1 and redrawn == 0 and torch.equal(new, act)
+
+
+def test_both_looks_keep_what_the_first_removed_unless_nothing_is_left():
+    inf = float("-inf")
+    first = torch.tensor([[0.0, inf, 0.0, inf], [inf, inf, 0.0, inf]])
+    second = torch.tensor([[1.0, 2.0, inf, inf], [1.0, 2.0, inf, 3.0]])
+    out = both_looks(first, second)
+    assert out[0].tolist() == [1.0, inf, inf, inf]  # what both leave
+    assert torch.equal(out[1], second[1])  # together nothing: the second look alone
+
+
+def test_a_second_draw_stays_within_the_first_look():
+    # the follower's first look leaves one yaw rate only (any acceleration); drawn again
+    # after the leader's hard braking, it may not take a yaw rate the first look removed
+    ts, state = _pair_tokens(20.0)
+    cfg = GuardConfig()
+    logits = torch.zeros(2, len(VOCAB))
+    straight = int(np.abs(VOCAB.yaw_rate_values).argmin())
+    keep = int(VOCAB.token(int(np.abs(VOCAB.accel_values).argmin()), straight))
+    brake = int(VOCAB.token(0, straight))
+    yaw = torch.as_tensor([VOCAB.decode(np.array([a]))[0][1] for a in range(len(VOCAB))])
+    first = logits.masked_fill((yaw != 0.0)[None], float("-inf"))  # straight on only
+    for seed in range(5):
+        new, looked, redrawn = second_look(
+            logits, torch.tensor([keep, brake]), ts, slot_rows_of(ts, np.array([0, 1]), 2),
+            state, subset_guard(cfg, VOCAB), SamplingConfig(), torch.Generator().manual_seed(seed),
+            VOCAB, first)
+        assert redrawn == 1 and float(yaw[new[0]]) == 0.0 and int(new[0]) != keep

@@ -1,20 +1,22 @@
-"""What the guard saw and let through for one learned car over a time window; JSON out.
+"""What the guard saw and let through for some learned cars over a time window; JSON out.
 
-    python tools/trace_guard.py freeway f0.1400 1379 1384 [--seed 2] [--takeover 0.5]
+    python tools/trace_guard.py freeway f0.1400[,f0.1401…] 1379 1384 [--seed 2] [--takeover 0.5]
         [--sublane 0.8] [--out F]
 
 Runs the scenario like ``kigras-sumo run --guard`` (libsumo, the same seed and takeover:
 the same simulation as ``tools/trace_releases.py`` with those options) up to the window's
-end and, at each of the car's decisions inside the window, records its SUMO lane and
+end and, at each decision of each car inside the window, records its SUMO lane and
 lateral place, speed, the room to the carriageway's edges and heading to the lane (the
 fence's inputs), the yaw rates each lateral rule alone would leave open (``fence_open``,
 ``route_open``, ``side_open`` — the steering rule's fewest-conflict set; each as the
 smallest, the largest and how many, rad/s), those every rule together left (``open``;
-the first look: the second look's redraw shows only in the action),
-the steering rule's conflict count per yaw rate within ±0.5 rad/s (``side_counts``),
-the action sampled, and the boxes near it in its
-frame (x ahead, y left, m; heading deg; speed m/s; within 40 m ahead or behind and 5 m
-beside). Read it beside a collision of ``trace_releases``: which rule let it through.
+the first look's), the steering rule's conflict count per yaw rate within ±0.5 rad/s
+(``side_counts``), the boxes near it in its frame (x ahead, y left, m; heading deg; speed
+m/s; within 40 m ahead or behind and 5 m beside), the second look (``first_action``
+drawn at the first; ``looked``: a learned neighbour's plan differed; ``redrawn``; the
+learned boxes with their planned velocity ahead and left, ``plans``) and the action it
+drove (``action``: a m/s², yaw rate rad/s). Read it beside a collision of
+``trace_releases``: which rule let it through.
 """
 
 from __future__ import annotations
@@ -34,15 +36,17 @@ from trace_releases import start_scenario  # noqa: E402
 COUNTS_WITHIN = 0.5  # the steering rule's conflict counts of the yaw rates within this, rad/s
 
 
-def _boxes(ts, k: int) -> list[list[float]]:
-    """The boxes near target ``k`` of token set ``ts``, in its frame."""
+def _boxes(ts, k: int, with_slot: bool = False) -> list:
+    """The boxes near target ``k`` of token set ``ts``, in its frame (``with_slot``: each
+    as (box, its slot))."""
     from kigras_sumo.side_guard import box_shapes
 
     c, h, _, _ = box_shapes(ts.rows(slice(k, k + 1)))
     m = ts.agent_mask[k]
-    return [[round(float(c[0, j, 0]), 1), round(float(c[0, j, 1]), 1),
-             round(math.degrees(h[0, j])), round(float(ts.agent_velocity[k, j, 0]), 1)]
+    near = [([round(float(c[0, j, 0]), 1), round(float(c[0, j, 1]), 1),
+              round(math.degrees(h[0, j])), round(float(ts.agent_velocity[k, j, 0]), 1)], j)
             for j in range(1, len(m)) if m[j] and abs(c[0, j, 0]) < 40 and abs(c[0, j, 1]) < 5]
+    return near if with_slot else [b for b, _ in near]
 
 
 def _view(sim, vid: str, k: int, logits, ts, cfg, vocab, fence) -> dict:
@@ -76,43 +80,72 @@ def _span(yaw: np.ndarray) -> list[float]:
     return [round(float(yaw.min()), 2), round(float(yaw.max()), 2), len(yaw)] if len(yaw) else []
 
 
-def trace_guard(scenario: str, vid: str, t0: float, t1: float, seed: int, takeover: float,
-                sublane: float) -> list[dict]:
+def trace_guard(scenario: str, vids: list[str], t0: float, t1: float, seed: int,
+                takeover: float, sublane: float) -> list[dict]:
+    import kigras_sumo.joint_guard as joint_guard
     import kigras_sumo.sumo.controller as controller
     from kigras_sumo.guard import GuardConfig, guard_logits, take_rows
 
     sim = start_scenario(scenario, seed, sublane)
     ctl = controller.attach(sim, guard=GuardConfig(), fraction=takeover, seed=seed)
-    rows, plain = [], controller.guarded_sample
+    rows, plain, plain_look = [], controller.guarded_sample, joint_guard.second_look
+    now: dict[int, dict] = {}  # batch row → this decision's record, for the second look
 
     def watched(logits, ts, cfg, vocab, sampling, generator, state, slot_rows, leaders=None,
                 fence=None):
-        vids = list(ctl.driven)  # the order of the controller's batch
-        if t0 <= sim.simulation.getTime() <= t1 and vid in vids:
-            k = slice(vids.index(vid), vids.index(vid) + 1)  # the rules see its row only
-            out, _ = guard_logits(logits[k], ts.rows(k), cfg, vocab, take_rows(leaders, k),
-                                  take_rows(fence, k))
-            rows.append(_view(sim, vid, 0, out, ts.rows(k), cfg, vocab, take_rows(fence, k)))
+        order = list(ctl.driven)  # the order of the controller's batch
+        now.clear()
+        if t0 <= sim.simulation.getTime() <= t1:
+            for vid in (v for v in vids if v in order):
+                k = slice(order.index(vid), order.index(vid) + 1)  # the rules see its row
+                out, _ = guard_logits(logits[k], ts.rows(k), cfg, vocab, take_rows(leaders, k),
+                                      take_rows(fence, k))
+                rows.append({"vid": vid, **_view(sim, vid, 0, out, ts.rows(k), cfg, vocab,
+                                                 take_rows(fence, k))})
+                now[k.start] = rows[-1]
         return plain(logits, ts, cfg, vocab, sampling, generator, state, slot_rows, leaders,
                      fence)
 
-    controller.guarded_sample = watched
+    def looked(logits, act, ts, slot_rows, state, guard, sampling, generator, vocab,
+               first=None):
+        out = plain_look(logits, act, ts, slot_rows, state, guard, sampling, generator, vocab,
+                         first)
+        _second(now, act, out[0], ts, slot_rows, state, vocab)
+        return out
+
+    controller.guarded_sample, joint_guard.second_look = watched, looked
     try:
         while sim.simulation.getTime() < t1 - 1e-9:
             sim.simulationStep()
-            if rows and "action" not in rows[-1] and vid in ctl.driven:
-                rows[-1]["action"] = [round(float(a), 2) for a in ctl.driven[vid].action]
+            for row in rows:
+                if "action" not in row and row["vid"] in ctl.driven:
+                    row["action"] = [round(float(a), 2) for a in ctl.driven[row["vid"]].action]
     finally:
-        controller.guarded_sample = plain
+        controller.guarded_sample, joint_guard.second_look = plain, plain_look
         ctl.detach()
         sim.close()
     return rows
 
 
+def _second(now: dict[int, dict], first, final, ts, slot_rows, state, vocab) -> None:
+    """Adds the second look to the records ``now`` (batch row → record): the first draw,
+    whether it looked again and drew again, and the learned boxes' planned velocity."""
+    from kigras_sumo.joint_guard import planned_velocity, with_plans
+
+    plan = planned_velocity(state, vocab.decode(first.numpy()))
+    planned, differs = with_plans(ts, slot_rows, plan, state[:, 2])
+    for k, row in now.items():
+        row["first_action"] = [round(float(a), 2) for a in vocab.decode(first[k:k + 1].numpy())[0]]
+        row["looked"], row["redrawn"] = bool(differs[k]), bool(first[k] != final[k])
+        row["plans"] = [b + [round(float(planned.agent_velocity[k, j, 0]), 1),
+                             round(float(planned.agent_velocity[k, j, 1]), 1)]
+                        for b, j in _boxes(ts, k, with_slot=True) if slot_rows[k, j] >= 0]
+
+
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("scenario", help="a folder of scenarios/")
-    ap.add_argument("vehicle", help="the learned car's SUMO id")
+    ap.add_argument("vehicles", help="the learned cars' SUMO ids, comma-separated")
     ap.add_argument("start", type=float, help="window start, simulated s")
     ap.add_argument("end", type=float, help="window end, simulated s")
     ap.add_argument("--seed", type=int, default=0)
@@ -122,10 +155,10 @@ def main() -> int:
     args = ap.parse_args()
     if not args.start < args.end:
         ap.error("the window's start must be before its end")
-    rows = trace_guard(args.scenario, args.vehicle, args.start, args.end, args.seed,
+    rows = trace_guard(args.scenario, args.vehicles.split(","), args.start, args.end, args.seed,
                        args.takeover, args.sublane)
     emit({"tool": "trace_guard", "machine": machine(), "scenario": args.scenario,
-          "vehicle": args.vehicle, "window_s": [args.start, args.end], "seed": args.seed,
+          "vehicles": args.vehicles.split(","), "window_s": [args.start, args.end], "seed": args.seed,
           "decisions": rows}, args.out)
     return 0
 
