@@ -6,12 +6,11 @@ intersection (2026-12-13): the gridlocks began where a learned car cut into an o
 neighbouring lane on the approach, or turned into oncoming traffic, and the two boxes
 then stood overlapping for the rest of the hour.
 
-Each box is three circles along its length (radius half its width). The target holds a
-candidate yaw rate at today's speed, the others keep their velocity (in the target's
-frame); a yaw rate conflicts where at 0.5 s or 1 s a target circle comes within
-``margin_m`` of another box's circle. Boxes that going straight would meet too (ahead, or
-touching already) are the safe-speed rule's business — braking, not swerving — and mask
-nothing here.
+Each box is a rectangle (:func:`_boxes_meet`). The target holds a candidate yaw rate at
+today's speed, the others keep their velocity (in the target's frame); a yaw rate
+conflicts where at 0.5 s or 1 s the target's box comes within ``margin_m`` of another's.
+Boxes that going straight would meet too (ahead, or touching already) are the safe-speed
+rule's business — braking, not swerving — and mask nothing here.
 
 Gap acceptance, the same check looking back: a box coming from behind beside the target
 (a car in the next lane) is checked up to FOLLOWER_S: a lane change must not make it
@@ -71,12 +70,27 @@ def _near_boxes(ts: TokenSet, centre: torch.Tensor, speed: np.ndarray) -> torch.
     return torch.where(inside, dist, torch.full_like(dist, float("inf"))).argsort(1)[:, :n]
 
 
-def _circles(centre: torch.Tensor, heading: torch.Tensor, length: torch.Tensor,
-             width: torch.Tensor) -> torch.Tensor:
-    """Centres (..., 3, 2) of three circles of radius width/2 covering each box (...)."""
-    off = (0.5 * (length - width)).clamp_min(0.0)[..., None] * torch.tensor([-1.0, 0.0, 1.0])
-    unit = torch.stack([torch.cos(heading), torch.sin(heading)], -1)[..., None, :]
-    return centre[..., None, :] + off[..., None] * unit
+def _boxes_meet(d: torch.Tensor, heading_a: torch.Tensor, heading_b: torch.Tensor,
+                half_a: tuple[torch.Tensor, ...], half_b: tuple[torch.Tensor, ...],
+                margin_m: float) -> torch.Tensor:
+    """Bool (broadcast shape): whether box b (centre ``d`` (..., 2) from box a's centre,
+    heading ``heading_b``) comes within ``margin_m`` of box a (heading ``heading_a``) —
+    the separating-axis test of the two rectangles, each grown by ``margin_m`` along both
+    of the other's axes (corners square, not rounded). ``half_a``, ``half_b``: (half
+    length, half width) of each, m. Exact where the margin is 0; the corners of a pair of
+    boxes meeting at an angle count (three circles of half the width each did not: a van's
+    front corner lies 0.41 m outside its circles)."""
+    (la, wa), (lb, wb) = half_a, half_b
+    ca, sa, cb, sb = (f(h) for h in (heading_a, heading_b) for f in (torch.cos, torch.sin))
+    c, s = (ca * cb + sa * sb).abs(), (sa * cb - ca * sb).abs()  # of a − b
+    dx, dy = d[..., 0], d[..., 1]
+
+    def within(cos, sin, reach_x, reach_y) -> torch.Tensor:
+        return (((dx * cos + dy * sin).abs() < reach_x + margin_m)
+                & ((dy * cos - dx * sin).abs() < reach_y + margin_m))
+
+    return (within(ca, sa, la + lb * c + wb * s, wa + lb * s + wb * c)
+            & within(cb, sb, lb + la * c + wa * s, wb + la * s + wa * c))
 
 
 def _rear(centre: torch.Tensor, heading: torch.Tensor, ego_width: torch.Tensor) -> torch.Tensor:
@@ -193,39 +207,31 @@ def _meetings(points: torch.Tensor, heads: torch.Tensor, speed: np.ndarray,
               valid: torch.Tensor, rear: torch.Tensor, straight: int, margin_m: float
               ) -> torch.Tensor:
     """(B, J) int, per yaw rate the boxes its arc (``points`` (B, J, K, 2), ``heads``
-    (B, J, K), the first CHECK_S of it) brings a circle of the target within ``margin_m``
-    of a circle of another box (centre, velocity (B, N, 2), heading, length, width (B, N), at
-    constant velocity) — unless going straight (yaw rate index ``straight``) meets it too
-    and it is not coming from behind beside (``rear``): braking's business. Only the
-    boxes that could be met within CHECK_S at all are computed with."""
+    (B, J, K), the first CHECK_S of it) brings the target's box within ``margin_m`` of
+    (:func:`_boxes_meet`), another box (centre, velocity (B, N, 2), heading, length, width
+    (B, N)) moving at constant velocity — unless going straight (yaw rate index
+    ``straight``) meets it too and it is not coming from behind beside (``rear``):
+    braking's business. Only the boxes that could be met within CHECK_S at all are
+    computed with."""
     centre, vel, heading, length, width = others
     e_len, e_wid = ego_size
     v = torch.as_tensor(speed, dtype=torch.float32)[:, None]
-    off = lambda ln, wd: (0.5 * (ln - wd)).clamp_min(0.0)  # noqa: E731 - circle offset
-    could = centre.norm(dim=-1) <= ((v + vel.norm(dim=-1)) * CHECK_S + off(length, width)
-                                    + off(e_len, e_wid)[:, None] + 0.5 * (width + e_wid[:, None])
-                                    + margin_m + 0.01)
+    could = centre.norm(dim=-1) <= ((v + vel.norm(dim=-1)) * CHECK_S
+                                    + 0.5 * torch.hypot(length, width)
+                                    + 0.5 * torch.hypot(e_len, e_wid)[:, None] + margin_m + 0.01)
     could &= valid
     take = _compact(could)
     centre, vel, heading, length, width = (take(x) for x in (centre, vel, heading, length,
                                                                width))
-    n = centre.shape[1]
     could, rear = take(could.float()) > 0, take(rear.float()) > 0
     k = round(CHECK_S / DT_MODEL)
-    first = heads[:, :, :k]
-    ego = _circles(points[:, :, :k], first, e_len[:, None, None].expand(first.shape),
-                   e_wid[:, None, None].expand(first.shape))  # (B, J, k, 3, 2)
     t = torch.arange(1, k + 1, dtype=torch.float32) * DT_MODEL  # (k,)
     moved = centre[:, :, None] + vel[:, :, None] * t[None, None, :, None]  # (B, n, k, 2)
-    other = _circles(moved, heading[..., None].expand(-1, n, k),
-                     length[..., None].expand(-1, n, k), width[..., None].expand(-1, n, k))
-    hit = torch.zeros(ego.shape[0], ego.shape[1], n, dtype=torch.bool)
-    reach = (0.5 * (e_wid[:, None] + width) + margin_m).repeat_interleave(3, 1)  # (B, 3n)
-    for step in range(k):  # squared distances |e|² + |o|² − 2 e·o as one batched product
-        e = ego[:, :, step].reshape(ego.shape[0], -1, 2)  # (B, 3J, 2)
-        o = other[:, :, step].reshape(ego.shape[0], -1, 2)  # (B, 3n, 2)
-        d2 = (e * e).sum(-1)[..., None] + (o * o).sum(-1)[:, None] - 2.0 * e @ o.transpose(1, 2)
-        hit |= (d2 < (reach * reach)[:, None]).reshape(e.shape[0], -1, 3, n, 3).any(4).any(2)
+    d = moved[:, None] - points[:, :, None, :k]  # (B, J, n, k, 2)
+    ego_half = (0.5 * e_len[:, None, None, None], 0.5 * e_wid[:, None, None, None])
+    other_half = (0.5 * length[:, None, :, None], 0.5 * width[:, None, :, None])
+    hit = _boxes_meet(d, heads[:, :, None, :k], heading[:, None, :, None], ego_half, other_half,
+                      margin_m).any(-1)  # (B, J, n)
     hit &= could[:, None, :]
     ahead = hit[:, [straight]] & ~rear[:, None]  # in the way of going straight: braking's
     return (hit & ~ahead).sum(-1)

@@ -1,15 +1,18 @@
 """Steering clear (side guard): boxes beside, gap acceptance behind; and route keeping
 checks only the route known ahead."""
 
+import math
 from dataclasses import replace
 
 import numpy as np
+import pytest
+import torch
 
 from kigras_sumo.actions import ActionVocab
 from kigras_sumo.data.carfollowing import LANE_WIDTH, FollowingPair, pair_scene
 from kigras_sumo.guard import GuardConfig
 from kigras_sumo.route_guard import route_violation
-from kigras_sumo.side_guard import steering_conflicts
+from kigras_sumo.side_guard import _boxes_meet, steering_conflicts
 from kigras_sumo.tokens import StaticMap, WorldState, build_tokens
 from kigras_sumo.types import AgentType
 
@@ -128,3 +131,34 @@ def test_steering_clear_chooses_among_the_yaw_rates_the_fence_leaves():
     side = _conflicts([(0.0, 2.2, 0.0, 13.4), (-20.0, LANE_WIDTH, 0.0, 26.0)])
     assert W[~side].max() < -0.3  # what steering clear alone would leave: beyond the cap
     assert len(open_yaw) and open_yaw.max() < 0.0  # to the right only
+
+
+def _meet(b_xy, heading_a, heading_b, size_a, size_b, margin):
+    half = lambda size: tuple(torch.tensor(0.5 * x) for x in size)  # noqa: E731
+    return bool(_boxes_meet(torch.tensor(b_xy), torch.tensor(heading_a),
+                            torch.tensor(heading_b), half(size_a), half(size_b), margin))
+
+
+@pytest.mark.parametrize(("margin", "meets"), [(0.25, True), (0.15, False)])
+def test_boxes_side_by_side_meet_within_the_margin(margin, meets):
+    # centres 2.0 m apart sideways, 1.8 m wide each: 0.2 m between them
+    assert _meet([1.0, 2.0], 0.0, 0.0, (4.5, 1.8), (4.5, 1.8), margin) is meets
+
+
+def test_a_corner_at_an_angle_meets():
+    # traced on the freeway (seed 3, 1,491 s): a 5.5 × 2.0 m van angled 7° towards a
+    # 4.6 × 1.8 m car 5.0 m ahead and 2.27 m beside; the van's front-left corner lies
+    # 0.09 m behind the car's rear-right corner — three circles of half the width each
+    # put them 0.67 m apart
+    van, car = (5.5, 2.0), (4.6, 1.8)
+    assert _meet([5.0, 2.27], math.radians(7.0), 0.0, van, car, 0.2)
+    assert not _meet([5.0, 2.27], math.radians(7.0), 0.0, van, car, 0.0)
+    assert not _meet([5.0, 2.27], 0.0, 0.0, van, car, 0.2)  # parallel: 0.37 m sideways
+
+
+def test_a_box_across_the_road_ahead_meets_only_when_close():
+    # a car crossing at 90°, 4.6 m long: its side is 0.9 m from its centre along x
+    car = (4.6, 1.8)
+    assert _meet([3.2, 0.0], 0.0, math.pi / 2, car, car, 0.1)  # 3.2 − 2.3 − 0.9 = 0.0
+    assert not _meet([3.5, 0.0], 0.0, math.pi / 2, car, car, 0.1)  # 0.3 m apart
+    assert _meet([3.5, 0.0], 0.0, -math.pi / 2, car, car, 0.35)  # either way across
