@@ -187,18 +187,34 @@ SPLIT_ROWS = 64  # targets per thread at least: smaller batches run on one threa
 def guard_logits(logits: torch.Tensor, ts: TokenSet, cfg: GuardConfig,
                  vocab: ActionVocab = ActionVocab(),
                  leaders: tuple[np.ndarray, np.ndarray] | None = None,
-                 fence: tuple[np.ndarray, ...] | None = None
-                 ) -> tuple[torch.Tensor, torch.Tensor]:
+                 fence: tuple[np.ndarray, ...] | None = None,
+                 hard: torch.Tensor | None = None) -> tuple[torch.Tensor, torch.Tensor]:
     """:func:`guard_rows` (see there) of a batch, BLOCK_ROWS targets at a time, the blocks
-    spread over torch's threads (:func:`~kigras_sumo.parallel.thread_map`; each target's
-    rules see only its own row: the same result as one pass)."""
-    n = len(logits)
-    if n <= BLOCK_ROWS:
-        return guard_rows(logits, ts, cfg, vocab, leaders, fence)
-    parts = thread_map(lambda r: guard_rows(
-        logits[r], ts.rows(r), cfg, vocab, take_rows(leaders, r), take_rows(fence, r)),
-        row_blocks(n, BLOCK_ROWS), row_workers(n, SPLIT_ROWS))
+    spread over torch's threads (each target's rules see only its own row: the same
+    result as one pass)."""
+    parts = _by_blocks(lambda r: guard_rows(logits[r], ts.rows(r), cfg, vocab,
+                                            take_rows(leaders, r), take_rows(fence, r),
+                                            None if hard is None else hard[r]), len(logits))
     return torch.cat([p[0] for p in parts]), torch.cat([p[1] for p in parts])
+
+
+def hard_lateral(ts: TokenSet, cfg: GuardConfig, vocab: ActionVocab = ActionVocab(),
+                 fence: tuple[np.ndarray, ...] | None = None) -> torch.Tensor | None:
+    """(B, J) bool, the yaw rates the hard lateral rules remove — the carriageway fence
+    (``fence`` as :func:`guard_rows`') and route keeping, the fence alone where together
+    they leave nothing; None: both off. They read the target and the map only, not the
+    other boxes: the second look (:mod:`kigras_sumo.joint_guard`) reuses them."""
+    parts = _by_blocks(lambda r: _hard_rows(ts.rows(r), cfg, vocab, take_rows(fence, r)),
+                       len(ts.agent_mask))
+    return None if parts[0] is None else torch.cat(parts)
+
+
+def _by_blocks(fn, n: int) -> list:
+    """``fn(rows)`` of BLOCK_ROWS-row slices of ``n`` rows, spread over torch's threads
+    (:func:`~kigras_sumo.parallel.thread_map`); one call of all rows where n is small."""
+    if n <= BLOCK_ROWS:
+        return [fn(slice(0, n))]
+    return thread_map(fn, row_blocks(n, BLOCK_ROWS), row_workers(n, SPLIT_ROWS))
 
 
 def take_rows(arrays: tuple[np.ndarray, ...] | None, rows) -> tuple[np.ndarray, ...] | None:
@@ -210,8 +226,8 @@ def take_rows(arrays: tuple[np.ndarray, ...] | None, rows) -> tuple[np.ndarray, 
 def guard_rows(logits: torch.Tensor, ts: TokenSet, cfg: GuardConfig,
                vocab: ActionVocab = ActionVocab(),
                leaders: tuple[np.ndarray, np.ndarray] | None = None,
-               fence: tuple[np.ndarray, ...] | None = None
-               ) -> tuple[torch.Tensor, torch.Tensor]:
+               fence: tuple[np.ndarray, ...] | None = None,
+               hard: torch.Tensor | None = None) -> tuple[torch.Tensor, torch.Tensor]:
     """Logits (B, A) with the unsafe actions set to −inf, and the probability mass (B,)
     the model had put on them (0 where the guard left the choice alone).
 
@@ -222,14 +238,13 @@ def guard_rows(logits: torch.Tensor, ts: TokenSet, cfg: GuardConfig,
     carriageway is known
     (:mod:`kigras_sumo.lane_fence`; inf room: none) — it wins over route keeping when
     together they would leave nothing; steering clear chooses among what those two
-    leave (:func:`_lateral`)."""
+    leave (:func:`_lateral`). ``hard``: :func:`hard_lateral` of these rows if computed."""
     v = ts.agent_velocity[:, 0, 0].astype(np.float64)
     shapes = box_shapes(ts)  # every rule's view of the boxes, computed once
     unsafe = _longitudinal(ts, v, cfg, vocab, leaders, shapes).to(logits.device)
     unsafe |= _turning_on_the_spot(v, cfg, vocab, logits.device)
-    fenced = (fence_mask(*fence, v, vocab.yaw_rate_values)
-              if fence is not None and cfg.lane_fence else None)
-    lateral = _lateral(ts, cfg, vocab, shapes, fenced)
+    lateral = _lateral(ts, cfg, vocab, shapes,
+                       _hard_rows(ts, cfg, vocab, fence) if hard is None else hard)
     if lateral is not None:
         unsafe |= lateral.to(logits.device).repeat(1, vocab.num_accel)
     # rules that leave nothing (steering back needs a turn the speed does not allow):
@@ -238,6 +253,17 @@ def guard_rows(logits: torch.Tensor, ts: TokenSet, cfg: GuardConfig,
     unsafe[:, stop] &= ~unsafe.all(-1)
     removed = (torch.softmax(logits.float(), -1) * unsafe).sum(-1)
     return logits.masked_fill(unsafe, float("-inf")), removed
+
+
+def _hard_rows(ts: TokenSet, cfg: GuardConfig, vocab: ActionVocab,
+               fence: tuple[np.ndarray, ...] | None) -> torch.Tensor | None:
+    """:func:`hard_lateral` of one block of rows."""
+    w = vocab.yaw_rate_values
+    fenced = (fence_mask(*fence, ts.agent_velocity[:, 0, 0].astype(np.float64), w)
+              if fence is not None and cfg.lane_fence else None)
+    off = (off_route(ts, w, cfg.route_margin_m, cfg.route_heading_deg, cfg.route_horizon_s,
+                     cfg.route_tolerance_m) if cfg.keep_route else None)
+    return _first_wins(fenced, off)
 
 
 def red_ahead(ts: TokenSet, reach_m: float = 30.0) -> np.ndarray:
@@ -310,24 +336,19 @@ def traffic_near(ts: TokenSet, cfg: GuardConfig, reach_m: float = 30.0,
 
 
 def _lateral(ts: TokenSet, cfg: GuardConfig, vocab: ActionVocab,
-             shapes: tuple[np.ndarray, ...], fenced: torch.Tensor | None
+             shapes: tuple[np.ndarray, ...], hard: torch.Tensor | None
              ) -> torch.Tensor | None:
     """(B, J) bool, the yaw rates removed (never all; None: every lateral rule off). First
-    the hard rules — the carriageway fence ``fenced`` (B, J) (None: off) and route
-    keeping, the fence alone where together they leave nothing —, then, of the yaw rates
-    they leave, all but those with the fewest steering conflicts
-    (:func:`~kigras_sumo.side_guard.steering_counts`). Before, steering clear was dropped
-    as a whole when what it left and what the hard rules left did not meet — measured
-    on the freeway: a learned car reaching 0.2 m into the next lane in front of a car
-    closing at 13 m/s had to steer right harder than the fence's heading cap allowed,
-    the fence won, and the car drifted on into that lane (and was hit)."""
-    w = vocab.yaw_rate_values
-    off = (off_route(ts, w, cfg.route_margin_m, cfg.route_heading_deg, cfg.route_horizon_s,
-                     cfg.route_tolerance_m) if cfg.keep_route else None)
-    hard = _first_wins(fenced, off)
+    the hard rules ``hard`` (:func:`hard_lateral`: the carriageway fence and route
+    keeping), then, of the yaw rates they leave, all but those with the fewest steering
+    conflicts (:func:`~kigras_sumo.side_guard.steering_counts`). Before, steering clear
+    was dropped as a whole when what it left and what the hard rules left did not meet —
+    measured on the freeway: a learned car reaching 0.2 m into the next lane in front of
+    a car closing at 13 m/s had to steer right harder than the fence's heading cap
+    allowed, the fence won, and the car drifted on into that lane (and was hit)."""
     if not cfg.steer_clear:
         return hard
-    count = steering_counts(ts, w, cfg.steer_margin_m, shapes).float()
+    count = steering_counts(ts, vocab.yaw_rate_values, cfg.steer_margin_m, shapes).float()
     if hard is not None:
         count = count.masked_fill(hard, float("inf"))
     side = count > count.min(-1, keepdim=True).values

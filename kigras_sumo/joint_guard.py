@@ -26,7 +26,7 @@ import numpy as np
 import torch
 
 from kigras_sumo.actions import ActionVocab
-from kigras_sumo.guard import GuardConfig, guard_logits, take_rows
+from kigras_sumo.guard import GuardConfig, guard_logits, hard_lateral, take_rows
 from kigras_sumo.kinematics import ctra_step
 from kigras_sumo.sampling import SamplingConfig, sample
 from kigras_sumo.tokens import TokenSet
@@ -115,12 +115,15 @@ def both_looks(first: torch.Tensor, second: torch.Tensor) -> torch.Tensor:
 
 def subset_guard(cfg: GuardConfig, vocab: ActionVocab,
                  leaders: tuple[np.ndarray, ...] | None = None,
-                 fence: tuple[np.ndarray, ...] | None = None
+                 fence: tuple[np.ndarray, ...] | None = None,
+                 hard: torch.Tensor | None = None
                  ) -> Callable[[np.ndarray, TokenSet, torch.Tensor], torch.Tensor]:
     """:func:`second_look`'s ``guard``: :func:`~kigras_sumo.guard.guard_logits` of some
-    rows, with those rows of the batch's ``leaders`` and ``fence`` (None: none)."""
+    rows, with those rows of the batch's ``leaders``, ``fence`` (None: none) and ``hard``
+    (:func:`~kigras_sumo.guard.hard_lateral`, None: computed again)."""
     return lambda rows, ts_rows, logits_rows: guard_logits(
-        logits_rows, ts_rows, cfg, vocab, take_rows(leaders, rows), take_rows(fence, rows))[0]
+        logits_rows, ts_rows, cfg, vocab, take_rows(leaders, rows), take_rows(fence, rows),
+        None if hard is None else hard[torch.as_tensor(rows)])[0]
 
 
 @dataclass(frozen=True)
@@ -142,10 +145,11 @@ def guarded_sample(logits: torch.Tensor, ts: TokenSet, cfg: GuardConfig, vocab: 
     with ``leaders`` and ``fence``), then — ``cfg.second_look`` — look again
     (:func:`second_look`; ``state`` (B, 4) the targets now, ``slot_rows``
     :func:`slot_rows_of`). The one way both SUMO and the NGSIM rollouts decide."""
-    masked, removed = guard_logits(logits, ts, cfg, vocab, leaders, fence)
+    hard = hard_lateral(ts, cfg, vocab, fence) if cfg.second_look else None  # both looks'
+    masked, removed = guard_logits(logits, ts, cfg, vocab, leaders, fence, hard)
     act, looked, redrawn = sample(masked, sampling, generator), 0, 0
     if cfg.second_look:
         act, looked, redrawn = second_look(logits, act, ts, slot_rows, state,
-                                           subset_guard(cfg, vocab, leaders, fence),
+                                           subset_guard(cfg, vocab, leaders, fence, hard),
                                            sampling, generator, vocab, masked)
     return GuardedDraw(act, int((removed >= 0.01).sum()), looked, redrawn)

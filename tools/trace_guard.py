@@ -158,7 +158,8 @@ def main() -> int:
     rows = trace_guard(args.scenario, args.vehicles.split(","), args.start, args.end, args.seed,
                        args.takeover, args.sublane)
     emit({"tool": "trace_guard", "machine": machine(), "scenario": args.scenario,
-          "vehicles": args.vehicles.split(","), "window_s": [args.start, args.end], "seed": args.seed,
+          "vehicles": args.vehicles.split(","), "window_s": [args.start, args.end],
+          "seed": args.seed,
           "decisions": rows}, args.out)
     return 0
 
