@@ -254,7 +254,7 @@ def _crowd(n: int, rng: np.random.Generator, yaw_sd: float):
 
 
 def test_a_batch_guarded_on_two_threads_is_guarded_as_in_one_pass():
-    from kigras_sumo.guard import SPLIT_ROWS, guard_rows
+    from kigras_sumo.guard import SPLIT_ROWS, guard_rows, hard_lateral
 
     rng = np.random.default_rng(0)
     n = 2 * SPLIT_ROWS + 7
@@ -270,6 +270,11 @@ def test_a_batch_guarded_on_two_threads_is_guarded_as_in_one_pass():
     whole = guard_rows(logits, ts, GuardConfig(), VOCAB, leaders)
     assert torch.equal(split[0], whole[0]) and torch.equal(split[1], whole[1])
     assert 0 < torch.isinf(whole[0]).float().mean() < 1  # the guard had work to do
+    # the hard lateral rules computed apart (as the second look reuses them): the same
+    hard = hard_lateral(ts, GuardConfig(), VOCAB)
+    assert hard is not None and bool(hard.any())
+    again = guard_logits(logits, ts, GuardConfig(), VOCAB, leaders, hard=hard)
+    assert torch.equal(again[0], whole[0])
 
 
 def test_route_keeping_in_blocks_of_targets_equals_one_pass():
