@@ -7,9 +7,10 @@ arterial, 15 min): pairs of learned cars in opposite inner lanes drifted to the 
 line, met head-on with their boxes overlapping and stood so until released ``stuck``
 (35 releases; each column behind them stood too). Where the carriageway is known — in
 SUMO: its lanes that admit the vehicle's class, and the car's lateral place and heading
-on its lane — the fence removes every yaw rate whose arc, held for ``horizon_s`` at the
-current speed, puts a side of the box closer than ``margin_m`` to it (or beyond); a car
-there already keeps only the yaw rates that violate least.
+on its lane — the fence removes every yaw rate that puts a side of the box closer than
+``margin_m`` to it (or beyond) both when held for ``horizon_s`` at the current speed and
+when held for one decision, then straight on; a car there already keeps only the yaw
+rates that violate least.
 
 It also caps how fast a car crosses its lane: no yaw rate that leaves its heading to
 the lane (after one decision, the lane's own curvature allowed for) at a sideways speed
@@ -38,17 +39,20 @@ HEADING_MAX_DEG = 15.0  # … and at most this turned to the lane, at any speed
 
 
 def lateral_drift(rel_heading: np.ndarray, speed: np.ndarray, yaw_rates: np.ndarray,
-                  horizon_s: float = FENCE_HORIZON_S) -> np.ndarray:
+                  horizon_s: float = FENCE_HORIZON_S, hold_s: float | None = None) -> np.ndarray:
     """(B, J, T) sideways displacement (m, + left) of a car at heading ``rel_heading`` (B,)
     rad to its lane and ``speed`` (B,) m/s holding each of ``yaw_rates`` (J,) rad/s, at
-    T = horizon_s / DT_MODEL instants 0.5 s apart (constant speed, the CTRA arc)."""
+    T = horizon_s / DT_MODEL instants 0.5 s apart (constant speed, the CTRA arc) —
+    ``hold_s`` (None: the whole horizon) long, then straight on at the heading reached."""
     t = DT_MODEL * np.arange(1, round(horizon_s / DT_MODEL) + 1)  # (T,)
     th, v = rel_heading[:, None, None], speed[:, None, None]
     w = yaw_rates[None, :, None]
+    held = t if hold_s is None else np.minimum(t, hold_s)
     turning = np.abs(w) > 1e-6
     safe_w = np.where(turning, w, 1.0)
-    arc = (np.cos(th) - np.cos(th + safe_w * t)) / safe_w
-    return v * np.where(turning, arc, t * np.sin(th))
+    arc = v * np.where(turning, (np.cos(th) - np.cos(th + safe_w * held)) / safe_w,
+                       held * np.sin(th))
+    return arc + v * (t - held) * np.sin(th + w * held)
 
 
 def fence_mask(room_left: np.ndarray, room_right: np.ndarray, rel_heading: np.ndarray,
@@ -79,11 +83,24 @@ def heading_cap(rel_heading: np.ndarray, curvature: np.ndarray, speed: np.ndarra
 
 
 def _edge_mask(room_left: np.ndarray, room_right: np.ndarray, rel_heading: np.ndarray,
-               speed: np.ndarray, yaw_rates: np.ndarray, margin_m: float) -> torch.Tensor:
-    """(B, J) bool: the carriageway-edge half of :func:`fence_mask` (never all)."""
-    drift = lateral_drift(rel_heading, np.maximum(speed, 0.0), yaw_rates)
-    over = np.maximum(drift - room_left[:, None, None],
-                      -drift - room_right[:, None, None]).max(-1) + margin_m  # (B, J)
+                speed: np.ndarray, yaw_rates: np.ndarray, margin_m: float) -> torch.Tensor:
+    """(B, J) bool: the carriageway-edge half of :func:`fence_mask` (never all). A yaw rate
+    stays on the carriageway if held for the horizon or if held for one decision and then
+    straight on: a car that has to steer back to its lane has a way to the next decision
+    (traced on the freeway, seed 1 at 1,912 s: a car 1.3 m left of its lane's centre, the
+    carriageway's edge 1.6 m to its right, could not steer right, since held for 1.5 s
+    every right turn left the road — and turned left in front of a car 6 m/s faster)."""
+    v = np.maximum(speed, 0.0)
+    over = np.minimum(*(_beyond(lateral_drift(rel_heading, v, yaw_rates, hold_s=h),
+                                room_left, room_right, margin_m) for h in (None, DT_MODEL)))
     over = np.where(np.isfinite(over), over, -np.inf)
     least = over.min(-1, keepdims=True)
     return torch.as_tensor(over > np.where(least > 0.0, least + FENCE_TOLERANCE_M, 0.0))
+
+
+def _beyond(drift: np.ndarray, room_left: np.ndarray, room_right: np.ndarray,
+            margin_m: float) -> np.ndarray:
+    """(B, J) how far (m) the ``drift`` (B, J, T) takes a side beyond the margin of its edge
+    at the worst instant (≤ 0: inside)."""
+    return np.maximum(drift - room_left[:, None, None],
+                      -drift - room_right[:, None, None]).max(-1) + margin_m

@@ -18,6 +18,23 @@ def test_drift_is_the_ctra_arc_sideways():
     assert np.isclose(d[0, 1, -1], 10.0 * (1 - np.cos(0.2 * t)) / 0.2)
 
 
+def test_drift_held_for_one_decision_then_straight_on():
+    d = lateral_drift(np.array([0.0]), np.array([10.0]), np.array([0.2]), hold_s=0.5)
+    first = 10.0 * (1 - np.cos(0.1)) / 0.2  # the arc for 0.5 s, then 0.1 rad to the lane
+    assert np.allclose(d[0, 0], first + 10.0 * np.sin(0.1) * np.array([0.0, 0.5, 1.0]))
+
+
+def test_a_car_off_centre_may_steer_back_towards_the_edge_it_has_room_to():
+    # traced on the freeway (seed 1, 1,912.5 s): 1.27 m left of the rightmost lane's
+    # centre, 1.62 m between its right side and the carriageway's edge, heading 0.02 rad
+    # right at 18.6 m/s: held for 1.5 s even −0.05 rad/s leaves the road; held for one
+    # decision and then straight on it does not
+    one = lambda a: np.array([a], dtype=float)  # noqa: E731
+    m = fence_mask(one(11.88), one(1.62), one(-0.02), one(0.0), one(18.6), W)[0].numpy()
+    assert not m[np.isclose(W, -0.05, atol=0.01)].any()
+    assert m[W < -0.2].all()  # a hard right turn still leaves it
+
+
 def test_the_fence_removes_the_side_with_no_room_and_never_everything():
     one = lambda a: np.array([a], dtype=float)  # noqa: E731
     m = fence_mask(one(0.2), one(3.0), one(0.0), one(0.0), one(12.0), W)[0].numpy()
