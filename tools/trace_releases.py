@@ -91,6 +91,27 @@ def _approach(past: deque, collider: str, victim: str, dt: float) -> list[dict]:
     return rows
 
 
+def _new_overlaps(sim, ctl, before: set) -> tuple[list[dict], set]:
+    """The box overlaps with a driven car that began at this decision instant (the run
+    summary's ``overlaps_driven``: SUMO sees none of those its sublane model misses),
+    each car's id, who drives it, SUMO lane and lateral place, speed and heading; and the
+    pairs overlapping now (pass them back). Nothing between decision instants."""
+    from kigras_sumo.sumo.stats import overlapping_pairs
+
+    live = ctl.live
+    if live is None or not ctl.driven or ctl.live_time != sim.simulation.getTime():
+        return [], before
+    index = {v: i for i, v in enumerate(live.ids)}
+    rows = np.array([index[v] for v in ctl.driven if v in index], dtype=np.int64)
+    now = {frozenset((live.ids[i], live.ids[j])) for i, j in overlapping_pairs(live.world, rows)}
+    w = live.world
+    cars = lambda pair: [{"vid": v, "is": _who(ctl, v), "lane": sim.vehicle.getLaneID(v),  # noqa: E731
+                          "lateral_m": round(sim.vehicle.getLateralLanePosition(v), 2),
+                          "speed": round(float(w.speed[index[v]]), 1),
+                          "yaw_deg": round(math.degrees(w.yaw[index[v]]))} for v in sorted(pair)]
+    return [{"t": sim.simulation.getTime(), "cars": cars(p)} for p in now - before], now
+
+
 def _who(ctl, vid: str) -> str:
     """L: driven by the model; H: a selected car SUMO drives through a junction; S: SUMO's."""
     return "L" if vid in ctl.driven else "H" if vid in ctl.paused else "S"
@@ -134,7 +155,7 @@ def trace(scenario: str, end: float, guard: bool, seed: int, takeover: float,
         plain(vid, cause)
 
     ctl.release = logged
-    collisions, seen = [], set()
+    collisions, seen, overlaps, overlapping = [], set(), [], set()
     past = deque(maxlen=round(max(BEFORE_S) / sim.simulation.getDeltaT()) + 1)
     sizes: dict = {}  # read_agents' size cache
     bar = tqdm(total=end, desc="trace", unit="s", file=sys.stderr,
@@ -152,6 +173,8 @@ def trace(scenario: str, end: float, guard: bool, seed: int, takeover: float,
             collisions += [_collision(sim, ctl, c, past) for pair, c in now.items()
                            if pair not in seen and (c.collider in mine or c.victim in mine)]
             seen = set(now)
+            began, overlapping = _new_overlaps(sim, ctl, overlapping)
+            overlaps += began
         standing = [{**_state(sim, ctl, v), "waiting_s": sim.vehicle.getWaitingTime(v),
                      "next_signal": [s[3] for s in sim.vehicle.getNextTLS(v)[:1]],
                      "sumo_leader": sim.vehicle.getLeader(v, 100.0)}
@@ -164,8 +187,8 @@ def trace(scenario: str, end: float, guard: bool, seed: int, takeover: float,
         sim.close()
     kinds = Counter(f"{c['type']}:{c['collider_is']}->{c['victim_is']}" for c in collisions)
     return {"releases": releases, "by_cause": dict(Counter(r["cause"] for r in released)),
-            "collisions_by_kind": dict(kinds), "collisions": collisions, "released": released,
-            "standing_at_end": standing}
+            "collisions_by_kind": dict(kinds), "collisions": collisions, "overlaps": overlaps,
+            "released": released, "standing_at_end": standing}
 
 
 def main() -> int:
