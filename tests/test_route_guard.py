@@ -187,7 +187,10 @@ def test_a_learned_left_turner_gives_way_to_an_oncoming_learned_car():
         sim.trafficlight.setPhaseDuration("C", 1000.0)
         sim.route.add("left", ["EC", "CS"])
         sim.route.add("straight", ["WC", "CE"])
-        sim.vehicle.add("L", "left", departPos="160", departSpeed="10", departLane="1")
+        # taken over 23 m before the line at 12.6 m/s: it can stop for S (from 160 m it was
+        # 14 m, short of the 16 m it needs at 5 m/s², and the test passed or failed with
+        # whatever it did inside the junction, where no give-way line holds it)
+        sim.vehicle.add("L", "left", departPos="150", departSpeed="10", departLane="1")
         sim.vehicle.add("S", "straight", departPos="140", departSpeed="10", departLane="1")
         ctl = attach(sim, _steering_model(0.0), ids="L|S", guard=CFG, sampling=GREEDY,
                      junctions="kigras")
