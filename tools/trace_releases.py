@@ -96,14 +96,13 @@ def _new_overlaps(sim, ctl, before: set) -> tuple[list[dict], set]:
     summary's ``overlaps_driven``: SUMO sees none of those its sublane model misses),
     each car's id, who drives it, SUMO lane and lateral place, speed and heading; and the
     pairs overlapping now (pass them back). Nothing between decision instants."""
-    from kigras_sumo.sumo.stats import overlapping_pairs
+    from kigras_sumo.sumo.stats import driven_overlaps
 
-    live = ctl.live
-    if live is None or not ctl.driven or ctl.live_time != sim.simulation.getTime():
+    now = driven_overlaps(ctl, sim.simulation.getTime())
+    if now is None:
         return [], before
+    live = ctl.live
     index = {v: i for i, v in enumerate(live.ids)}
-    rows = np.array([index[v] for v in ctl.driven if v in index], dtype=np.int64)
-    now = {frozenset((live.ids[i], live.ids[j])) for i, j in overlapping_pairs(live.world, rows)}
     w = live.world
     cars = lambda pair: [{"vid": v, "is": _who(ctl, v), "lane": sim.vehicle.getLaneID(v),  # noqa: E731
                           "lateral_m": round(sim.vehicle.getLateralLanePosition(v), 2),

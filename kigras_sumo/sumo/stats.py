@@ -38,6 +38,18 @@ def overlapping_pairs(world: WorldState, rows: np.ndarray) -> list[tuple[int, in
     return [(int(i), int(j)) for i, j in zip(a[d < 0], b[d < 0], strict=True)]
 
 
+def driven_overlaps(ctl, now: float) -> set[frozenset] | None:
+    """The pairs of ids whose boxes overlap with a driven car among them, from the
+    controller ``ctl``'s world read at ``now`` (s) — None unless that world is fresh: it is
+    read at decision instants only (every 0.5 s)."""
+    live = ctl.live
+    if live is None or not ctl.driven or ctl.live_time != now:
+        return None
+    index = {v: i for i, v in enumerate(live.ids)}
+    rows = np.array([index[v] for v in ctl.driven if v in index], dtype=np.int64)
+    return {frozenset((live.ids[i], live.ids[j])) for i, j in overlapping_pairs(live.world, rows)}
+
+
 def new_collisions(sim, overlapping: set) -> tuple[list[frozenset], set]:
     """The colliding pairs SUMO lists now that were not overlapping at the last step, and
     the pairs overlapping now (pass them back next step): a collision counts once."""
@@ -68,12 +80,8 @@ class RunStats:
         self.collisions_driven += sum(driven)
         self.collisions_handed += sum(not d and any(v in ctl.paused for v in pair)
                                       for d, pair in zip(driven, new, strict=True))
-        live = ctl.live  # fresh at decision instants (every 0.5 s): overlaps checked then
-        if live is not None and ctl.driven and ctl.live_time == sim.simulation.getTime():
-            index = {v: i for i, v in enumerate(live.ids)}
-            rows = np.array([index[v] for v in ctl.driven if v in index], dtype=np.int64)
-            own = {frozenset((live.ids[i], live.ids[j]))
-                   for i, j in overlapping_pairs(live.world, rows)}
+        own = driven_overlaps(ctl, sim.simulation.getTime())
+        if own is not None:
             self.overlaps_driven += len(own - self._own_pairs)
             self._own_pairs = own
         self.teleports += sim.simulation.getStartingTeleportNumber()
