@@ -8,7 +8,8 @@ then stood overlapping for the rest of the hour.
 
 Each box is a rectangle (:func:`_boxes_meet`). The target holds a candidate yaw rate at
 today's speed, the others keep their velocity (in the target's frame); a yaw rate
-conflicts where at 0.5 s or 1 s the target's box comes within ``margin_m`` of another's.
+conflicts where at any checkpoint (every 0.1 s up to 1 s) the target's box comes within
+``margin_m`` of another's.
 Boxes that going straight would meet too (ahead, or touching already) are the safe-speed
 rule's business — braking, not swerving — and mask nothing here.
 
@@ -41,7 +42,9 @@ from kigras_sumo.constants import DT_MODEL
 from kigras_sumo.route_guard import arc_checkpoints
 from kigras_sumo.tokens import TokenSet
 
-CHECK_S = 1.0  # checkpoints every 0.5 s up to this …
+CHECK_S = 1.0  # checkpoints every MEET_STEP_S up to this …
+MEET_STEP_S = 0.1  # (every 0.5 s, a hard turn crossing behind a passing car touched it
+# between two checkpoints, for 0.15 s: freeway seed 1, 1,224 s, twelfth session)
 FOLLOWER_S = 2.0  # … and up to this for boxes coming from behind beside the target,
 B_SAFE = 3.0  # … which must not have to brake harder than this (m/s²) for a cut-in …
 MIN_GAP_M = 1.0  # … nor come closer than this
@@ -196,7 +199,8 @@ def steering_counts(ts: TokenSet, yaw_rates: np.ndarray, margin_m: float,
     gap_kept = _gap_acceptance(points, heads, speed, (length[:, 0], width[:, 0]),
                                (c, vel, pick(length), w_o), front & valid, rear & valid,
                                margin_m)
-    met = _meetings(points, heads, speed, (length[:, 0], width[:, 0]),
+    fine = arc_checkpoints(speed, np.zeros(len(speed)), yaw_rates, CHECK_S, MEET_STEP_S)
+    met = _meetings(*fine, speed, (length[:, 0], width[:, 0]),
                     (c, vel, pick(heading), pick(length), w_o), valid, rear,
                     int(np.abs(yaw_rates).argmin()), margin_m)
     return met + gap_kept  # (B, J) conflicts per yaw rate
@@ -207,7 +211,7 @@ def _meetings(points: torch.Tensor, heads: torch.Tensor, speed: np.ndarray,
               valid: torch.Tensor, rear: torch.Tensor, straight: int, margin_m: float
               ) -> torch.Tensor:
     """(B, J) int, per yaw rate the boxes its arc (``points`` (B, J, K, 2), ``heads``
-    (B, J, K), the first CHECK_S of it) brings the target's box within ``margin_m`` of
+    (B, J, K), every MEET_STEP_S up to CHECK_S) brings the target's box within ``margin_m`` of
     (:func:`_boxes_meet`), another box (centre, velocity (B, N, 2), heading, length, width
     (B, N)) moving at constant velocity — unless going straight (yaw rate index
     ``straight``) meets it too and it is not coming from behind beside (``rear``):
@@ -224,13 +228,13 @@ def _meetings(points: torch.Tensor, heads: torch.Tensor, speed: np.ndarray,
     centre, vel, heading, length, width = (take(x) for x in (centre, vel, heading, length,
                                                                width))
     could, rear = take(could.float()) > 0, take(rear.float()) > 0
-    k = round(CHECK_S / DT_MODEL)
-    t = torch.arange(1, k + 1, dtype=torch.float32) * DT_MODEL  # (k,)
+    k = points.shape[2]
+    t = torch.arange(1, k + 1, dtype=torch.float32) * (CHECK_S / k)  # (k,)
     moved = centre[:, :, None] + vel[:, :, None] * t[None, None, :, None]  # (B, n, k, 2)
-    d = moved[:, None] - points[:, :, None, :k]  # (B, J, n, k, 2)
+    d = moved[:, None] - points[:, :, None]  # (B, J, n, k, 2)
     ego_half = (0.5 * e_len[:, None, None, None], 0.5 * e_wid[:, None, None, None])
     other_half = (0.5 * length[:, None, :, None], 0.5 * width[:, None, :, None])
-    hit = _boxes_meet(d, heads[:, :, None, :k], heading[:, None, :, None], ego_half, other_half,
+    hit = _boxes_meet(d, heads[:, :, None], heading[:, None, :, None], ego_half, other_half,
                       margin_m).any(-1)  # (B, J, n)
     hit &= could[:, None, :]
     ahead = hit[:, [straight]] & ~rear[:, None]  # in the way of going straight: braking's

@@ -162,3 +162,35 @@ def test_a_box_across_the_road_ahead_meets_only_when_close():
     assert _meet([3.2, 0.0], 0.0, math.pi / 2, car, car, 0.1)  # 3.2 − 2.3 − 0.9 = 0.0
     assert not _meet([3.5, 0.0], 0.0, math.pi / 2, car, car, 0.1)  # 0.3 m apart
     assert _meet([3.5, 0.0], 0.0, -math.pi / 2, car, car, 0.35)  # either way across
+
+
+def _meeting_counts(cars, step_s: float) -> np.ndarray:
+    """Per yaw rate, the boxes the arc of car 0 meets (side_guard._meetings alone), its
+    arc checked every ``step_s``."""
+    from kigras_sumo.route_guard import arc_checkpoints
+    from kigras_sumo.side_guard import CHECK_S, _meetings
+
+    a = torch.tensor(cars, dtype=torch.float32)
+    speed = np.array([cars[0][3]])
+    points, heads = arc_checkpoints(speed, np.zeros(1), W, CHECK_S, step_s)
+    o = a[None, 1:]
+    vel = torch.stack([o[..., 3] * torch.cos(o[..., 2]), o[..., 3] * torch.sin(o[..., 2])], -1)
+    size = torch.full((1, len(cars) - 1), 1.0)
+    others = (o[..., :2], vel, o[..., 2], 4.5 * size, 1.8 * size)
+    ego = (torch.tensor([4.5]), torch.tensor([1.8]))
+    valid, rear = torch.ones(size.shape, dtype=torch.bool), torch.zeros(size.shape, dtype=torch.bool)
+    return _meetings(points, heads, speed, ego, others, valid, rear, STRAIGHT,
+                     CFG.steer_margin_m)[0].numpy()
+
+
+def test_a_hard_turn_crossing_behind_a_passing_car_meets_it_between_half_seconds():
+    # traced on the freeway (seed 1, 1,224 s): at 16.4 m/s, a car 1.2 m ahead and 3.3 m to
+    # the right passing at 21.2 m/s, angled 3° towards the lane; holding −0.24 rad/s the
+    # boxes come within the margin from 0.55 to 0.70 s only — clear at 0.5 s and at 1 s
+    from kigras_sumo.side_guard import MEET_STEP_S
+
+    cars = [(0.0, 0.0, 0.0, 16.4), (1.2, -3.3, math.radians(3.0), 21.2)]
+    hard_right = int(np.abs(W + 0.24).argmin())
+    assert _meeting_counts(cars, 0.5)[hard_right] == 0  # what the half-second checks saw
+    assert _meeting_counts(cars, MEET_STEP_S)[hard_right] == 1
+    assert _meeting_counts(cars, MEET_STEP_S)[STRAIGHT] == 0  # going straight it passes
