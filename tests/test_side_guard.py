@@ -194,3 +194,31 @@ def test_a_hard_turn_crossing_behind_a_passing_car_meets_it_between_half_seconds
     assert _meeting_counts(cars, 0.5)[hard_right] == 0  # what the half-second checks saw
     assert _meeting_counts(cars, MEET_STEP_S)[hard_right] == 1
     assert _meeting_counts(cars, MEET_STEP_S)[STRAIGHT] == 0  # going straight it passes
+
+
+def test_a_car_that_must_brake_beside_a_slower_one_it_is_angled_towards_steers_back():
+    # traced on the freeway (seed 3, 1,744 s): at 24.9 m/s, angled 3° towards a car of the
+    # next lane 0.7 m ahead, 3.2 m beside, at 18 m/s; braking at 5 m/s² for a car cutting
+    # in ahead. At today's speed it passes the slower car and straight on is open; braking,
+    # it stays beside it, and only turning back towards its lane is
+    cars = [(0.0, 0.0, 0.0, 24.9), (0.7, -3.2, math.radians(3.0), 18.0)]
+    ts = _tokens(cars)
+    cruising = steering_conflicts(ts, W, CFG.steer_margin_m)[0].numpy()
+    braking = steering_conflicts(ts, W, CFG.steer_margin_m, accel=np.array([-5.0]))[0].numpy()
+    assert not cruising[STRAIGHT]
+    assert braking[STRAIGHT] and braking[W < 0].all()
+    assert not braking[(W > 0.0) & (W < 0.11)].any()  # back to parallel
+
+
+def test_the_arcs_brake_at_the_least_the_safe_speed_rule_leaves():
+    from kigras_sumo.guard import required_braking
+
+    unsafe = torch.zeros(3, len(VOCAB), dtype=torch.bool)
+    accel = torch.as_tensor(VOCAB.accel_values).repeat_interleave(VOCAB.num_yaw_rate)
+    unsafe[0] = accel > -2.0  # must brake at 2 m/s² or more
+    unsafe[1] = accel > 1.0  # may accelerate a little: cruising
+    unsafe[2] = accel > -5.0  # … the strongest braking stays
+    unsafe[2, :VOCAB.num_yaw_rate] = False
+    braking = required_braking(unsafe, VOCAB)
+    assert braking[0] == pytest.approx(float(VOCAB.accel_values[VOCAB.accel_values <= -2.0].max()))
+    assert braking[1] == 0.0 and braking[2] == pytest.approx(-5.0)

@@ -4,19 +4,21 @@
         [--sublane 0.8] [--out F]
 
 Runs the scenario like ``kigras-sumo run --guard`` (libsumo, the same seed and takeover:
-the same simulation as ``tools/trace_releases.py`` with those options) up to the window's
-end and, at each decision of each car inside the window, records its SUMO lane and
-lateral place, speed, the room to the carriageway's edges and heading to the lane (the
-fence's inputs), the yaw rates each lateral rule alone would leave open (``fence_open``,
-``route_open``, ``side_open`` — the steering rule's fewest-conflict set; each as the
-smallest, the largest and how many, rad/s), those every rule together left (``open``;
-the first look's), the steering rule's conflict count per yaw rate within ±0.5 rad/s
-(``side_counts``), the boxes near it in its frame (x ahead, y left, m; heading deg; speed
-m/s; within 40 m ahead or behind and 5 m beside), the second look (``first_action``
-drawn at the first; ``looked``: a learned neighbour's plan differed; ``redrawn``; the
-learned boxes with their planned velocity ahead and left, ``plans``) and the action it
-drove (``action``: a m/s², yaw rate rad/s). Read it beside a collision of
-``trace_releases``: which rule let it through.
+the same simulation as ``tools/trace_releases.py`` with those options) up to the
+window's end and, at each decision of each car inside the window, records its SUMO lane
+and lateral place, speed, the room to the carriageway's edges and heading to the lane
+(the fence's inputs), the yaw rates each lateral rule alone would leave open
+(``fence_open``, ``route_open``, ``side_open`` — the steering rule's fewest-conflict
+set; each as the smallest, the largest and how many, rad/s), those every rule together
+left (``open``; the first look's) and the accelerations (``accel_open``, m/s²), the
+leader in its tokens and SUMO's along its lanes (``leader``, ``sumo_leader``: gap m,
+speed m/s), the steering rule's conflict count per yaw rate within ±0.5 rad/s
+(``side_counts``), the boxes near it in its frame (x ahead, y left, m; heading deg;
+speed m/s; within 40 m ahead or behind and 5 m beside), the second look
+(``first_action`` drawn at the first; ``looked``: a learned neighbour's plan differed;
+``redrawn``; the learned boxes with their planned velocity ahead and left, ``plans``)
+and the action it drove (``action``: a m/s², yaw rate rad/s). Read it beside a collision
+of ``trace_releases``: which rule let it through.
 """
 
 from __future__ import annotations
@@ -49,8 +51,9 @@ def _boxes(ts, k: int, with_slot: bool = False) -> list:
     return near if with_slot else [b for b, _ in near]
 
 
-def _view(sim, vid: str, k: int, logits, ts, cfg, vocab, fence) -> dict:
+def _view(sim, vid: str, k: int, logits, ts, cfg, vocab, fence, leaders=None) -> dict:
     """One decision of car ``vid`` (row ``k``): see the module docstring."""
+    from kigras_sumo.guard import leader_ahead
     from kigras_sumo.lane_fence import fence_mask
     from kigras_sumo.route_guard import off_route
     from kigras_sumo.side_guard import steering_counts
@@ -63,16 +66,26 @@ def _view(sim, vid: str, k: int, logits, ts, cfg, vocab, fence) -> dict:
     v = one.agent_velocity[:, 0, 0].astype(float)
     fenced = (np.zeros(len(w), bool) if fence is None else
               fence_mask(*(f[k:k + 1] for f in fence), v, w)[0].numpy())
-    open_all = w[~torch.isinf(logits[k]).reshape(vocab.num_accel, -1).all(0).numpy()]
+    shut = torch.isinf(logits[k]).reshape(vocab.num_accel, -1).numpy()
+    open_all = w[~shut.all(0)]
+    gap, v_lead = leader_ahead(one, cfg.corridor_m, cfg)
     return {"t": sim.simulation.getTime(), "speed": round(float(v[0]), 2),
             "lane": sim.vehicle.getLaneID(vid),
             "lateral_m": round(sim.vehicle.getLateralLanePosition(vid), 2),
             "fence": None if fence is None else [round(float(f[k]), 3) for f in fence],
             "fence_open": _span(w[~fenced]), "route_open": _span(w[~route]),
             "side_open": _span(w[~side]), "open": _span(open_all),
+            "accel_open": _span(vocab.accel_values[~shut.all(1)]),
+            "leader": _pair(gap[0], v_lead[0]),
+            "sumo_leader": None if leaders is None else _pair(leaders[0][k], leaders[1][k]),
             "side_counts": {f"{x:+.2f}": int(c) for x, c in zip(w, count, strict=True)
                             if abs(x) <= COUNTS_WITHIN + 1e-9},
             "boxes": _boxes(ts, k)}
+
+
+def _pair(gap: float, speed: float) -> list[float] | None:
+    """A leader as [gap m, speed m/s] (None: none)."""
+    return [round(float(gap), 1), round(float(speed), 1)] if np.isfinite(gap) else None
 
 
 def _span(yaw: np.ndarray) -> list[float]:
@@ -101,7 +114,7 @@ def trace_guard(scenario: str, vids: list[str], t0: float, t1: float, seed: int,
                 out, _ = guard_logits(logits[k], ts.rows(k), cfg, vocab, take_rows(leaders, k),
                                       take_rows(fence, k))
                 rows.append({"vid": vid, **_view(sim, vid, 0, out, ts.rows(k), cfg, vocab,
-                                                 take_rows(fence, k))})
+                                                 take_rows(fence, k), take_rows(leaders, k))})
                 now[k.start] = rows[-1]
         return plain(logits, ts, cfg, vocab, sampling, generator, state, slot_rows, leaders,
                      fence)
