@@ -135,12 +135,12 @@ def _gap_acceptance(arc: torch.Tensor, ego_size: tuple[torch.Tensor, torch.Tenso
                     margin_m: float) -> torch.Tensor:
     """(B, J) int, per yaw rate the (box, checkpoint) pairs at which its arc (``arc``
     (B, J, K, 4): centre, heading, speed, :func:`~kigras_sumo.route_guard.arc_states`)
-    puts the target, within a box's width, in front of one coming from behind (``behind`` (B, N)) so close that it
-    would have to brake harder than B_SAFE, or closer than MIN_GAP_M (MOBIL's safety
-    criterion); or behind one ahead (``ahead``) closer than MIN_GAP_M + DT_MODEL · its
-    speed, or so close that the target would have to brake harder than B_SAFE. Others:
-    (centre, velocity (B, N, 2), length, width (B, N)) at constant velocity. Only the
-    boxes beside are computed with."""
+    puts the target, within a box's width, in front of one coming from behind
+    (``behind`` (B, N)) so close that it would have to brake harder than B_SAFE, or
+    closer than MIN_GAP_M (MOBIL's safety criterion); or behind one ahead (``ahead``)
+    closer than MIN_GAP_M + DT_MODEL · its speed, or so close that the target would have
+    to brake harder than B_SAFE. Others: (centre, velocity (B, N, 2), length, width (B,
+    N)) at constant velocity. Only the boxes beside are computed with."""
     take = _compact(ahead | behind)  # the boxes beside only
     points, heads, v_arc = arc[..., :2], arc[..., 2], arc[..., 3]
     centre, vel, length, width = (take(x) for x in others)

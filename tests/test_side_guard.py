@@ -178,7 +178,8 @@ def _meeting_counts(cars, step_s: float) -> np.ndarray:
     size = torch.full((1, len(cars) - 1), 1.0)
     others = (o[..., :2], vel, o[..., 2], 4.5 * size, 1.8 * size)
     ego = (torch.tensor([4.5]), torch.tensor([1.8]))
-    valid, rear = torch.ones(size.shape, dtype=torch.bool), torch.zeros(size.shape, dtype=torch.bool)
+    valid = torch.ones(size.shape, dtype=torch.bool)
+    rear = torch.zeros(size.shape, dtype=torch.bool)
     return _meetings(points, heads, speed, ego, others, valid, rear, STRAIGHT,
                      CFG.steer_margin_m)[0].numpy()
 

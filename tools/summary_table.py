@@ -2,7 +2,10 @@
 
     python tools/summary_table.py out/run_a/summary.json docs/runs_gap/*.json
 
-One row per summary, named by its folder (``…/NAME/summary.json``) or its file stem.
+One row per summary, named by its folder (``…/NAME/summary.json``) or its file stem; with
+several, a last row pools them: collisions with driven cars over all their driven km, and
+the exact (Garwood) 95 % Poisson interval of that rate — a handful of collisions per run
+cannot tell two codes apart that differ by less than it.
 """
 
 from __future__ import annotations
@@ -10,6 +13,8 @@ from __future__ import annotations
 import json
 import sys
 from pathlib import Path
+
+from scipy.stats import chi2
 
 HEADER = ("| run | driven | handoffs | model share of distance | collisions with driven (SUMO) / "
           "1,000 driven km | collisions while SUMO drove a selected car | box overlaps | route "
@@ -32,7 +37,7 @@ def row(path: Path) -> str:
     share, per_km = d.get("model_distance_share"), d.get("collisions_driven_per_1000_km")
     cells = [name, d["vehicles_driven"], d["junction_handoffs"],
              "–" if share is None else f"{share * 100:.0f} %",
-             f"{d['collisions_driven']} / {_num(per_km, '.0f')}",
+             f"{d['collisions_driven']} / {_num(per_km, '.2f')}",
              d["collisions_handed"], d["overlaps_driven"],
              f"{done} ({rel.get('route_end', 0)} of {d['releases_finished']})",
              rel.get("stuck", 0), rel.get("lane_end", 0), d["teleports"],
@@ -41,6 +46,28 @@ def row(path: Path) -> str:
              f"{_num(trips['sumo'].get('mean_time_loss_s'), '.0f')}",
              f"{d['real_time_factor']:.1f}"]
     return "| " + " | ".join(str(c) for c in cells) + " |"
+
+
+def poisson_interval(n: int, level: float = 0.95) -> tuple[float, float]:
+    """The exact (Garwood) interval of a Poisson mean from ``n`` events."""
+    tail = 0.5 * (1.0 - level)
+    low = 0.0 if n == 0 else 0.5 * float(chi2.ppf(tail, 2 * n))
+    return low, 0.5 * float(chi2.ppf(1.0 - tail, 2 * n + 2))
+
+
+def pooled(paths: list[Path]) -> str:
+    """The pooled row: collisions with driven cars per 1,000 driven km over all runs, with
+    its 95 % interval."""
+    runs = [json.loads(p.read_text()) for p in paths]
+    n = sum(d["collisions_driven"] for d in runs)
+    km = sum(d.get("driven_distance_km") or 0.0 for d in runs)
+    if km <= 0.0:
+        return f"| all {len(runs)} | no driven km |"
+    low, high = poisson_interval(n)
+    return (f"| all {len(runs)}: {km:,.0f} driven km | {sum(d['vehicles_driven'] for d in runs)}"
+            f" | | | {n} / {1000 * n / km:.2f} (95 %: {1000 * low / km:.2f}–"
+            f"{1000 * high / km:.2f}) | {sum(d['collisions_handed'] for d in runs)} | "
+            f"{sum(d['overlaps_driven'] for d in runs)} | | | | | | | |")
 
 
 def main(argv: list[str]) -> int:
@@ -54,6 +81,8 @@ def main(argv: list[str]) -> int:
         except (OSError, KeyError, ValueError) as err:
             print(f"{arg}: not a run summary ({err})", file=sys.stderr)
             return 1
+    if len(argv) > 1:
+        print(pooled([Path(a) for a in argv]))
     return 0
 
 
