@@ -242,10 +242,9 @@ def guard_rows(logits: torch.Tensor, ts: TokenSet, cfg: GuardConfig,
     v = ts.agent_velocity[:, 0, 0].astype(np.float64)
     shapes = box_shapes(ts)  # every rule's view of the boxes, computed once
     unsafe = _longitudinal(ts, v, cfg, vocab, leaders, shapes).to(logits.device)
-    braking = required_braking(unsafe, vocab)
     unsafe |= _turning_on_the_spot(v, cfg, vocab, logits.device)
     lateral = _lateral(ts, cfg, vocab, shapes,
-                       _hard_rows(ts, cfg, vocab, fence) if hard is None else hard, braking)
+                       _hard_rows(ts, cfg, vocab, fence) if hard is None else hard)
     if lateral is not None:
         unsafe |= lateral.to(logits.device).repeat(1, vocab.num_accel)
     # rules that leave nothing (steering back needs a turn the speed does not allow):
@@ -336,17 +335,9 @@ def traffic_near(ts: TokenSet, cfg: GuardConfig, reach_m: float = 30.0,
     return (ts.agent_mask[:, 1:] & (crossing | closing)).any(-1)
 
 
-def required_braking(unsafe: torch.Tensor, vocab: ActionVocab) -> np.ndarray:
-    """(B,) m/s² ≤ 0: the least braking the longitudinal rules leave — the strongest
-    acceleration not in ``unsafe`` (B, A), or 0 where it is positive."""
-    open_accel = ~unsafe.cpu().reshape(len(unsafe), vocab.num_accel, -1).all(-1).numpy()
-    top = np.where(open_accel, vocab.accel_values[None], -np.inf).max(-1)
-    return np.minimum(top, 0.0)
-
-
 def _lateral(ts: TokenSet, cfg: GuardConfig, vocab: ActionVocab,
-             shapes: tuple[np.ndarray, ...], hard: torch.Tensor | None,
-             braking: np.ndarray | None = None) -> torch.Tensor | None:
+             shapes: tuple[np.ndarray, ...], hard: torch.Tensor | None
+             ) -> torch.Tensor | None:
     """(B, J) bool, the yaw rates removed (never all; None: every lateral rule off). First
     the hard rules ``hard`` (:func:`hard_lateral`: the carriageway fence and route
     keeping), then, of the yaw rates they leave, all but those with the fewest steering
@@ -354,15 +345,10 @@ def _lateral(ts: TokenSet, cfg: GuardConfig, vocab: ActionVocab,
     was dropped as a whole when what it left and what the hard rules left did not meet —
     measured on the freeway: a learned car reaching 0.2 m into the next lane in front of
     a car closing at 13 m/s had to steer right harder than the fence's heading cap
-    allowed, the fence won, and the car drifted on into that lane (and was hit).
-    ``braking`` (B,) m/s²: what the longitudinal rules require (:func:`required_braking`)
-    — the arcs are driven at it (traced on the freeway, seed 3, 1,744 s: a car braking
-    at 5 m/s² for a car cutting in ahead stayed beside the slower car in the next lane
-    that its arcs at today's speed had passed, and drifted into it)."""
+    allowed, the fence won, and the car drifted on into that lane (and was hit)."""
     if not cfg.steer_clear:
         return hard
-    count = steering_counts(ts, vocab.yaw_rate_values, cfg.steer_margin_m, shapes,
-                            braking).float()
+    count = steering_counts(ts, vocab.yaw_rate_values, cfg.steer_margin_m, shapes).float()
     if hard is not None:
         count = count.masked_fill(hard, float("inf"))
     side = count > count.min(-1, keepdim=True).values

@@ -30,7 +30,6 @@ import numpy as np
 import torch
 
 from kigras_sumo.constants import DT_MODEL
-from kigras_sumo.kinematics import ctra_step
 from kigras_sumo.parallel import row_blocks
 from kigras_sumo.tokens import TokenSet
 from kigras_sumo.types import MapType
@@ -57,34 +56,21 @@ def route_segments(ts: TokenSet, reach: np.ndarray) -> tuple[torch.Tensor, torch
 
 
 def arc_checkpoints(speed: np.ndarray, half_length: np.ndarray, yaw_rates: np.ndarray,
-                    horizon_s: float, step_s: float = DT_MODEL,
-                    accel: np.ndarray | None = None) -> tuple[torch.Tensor, torch.Tensor]:
-    """Front-bumper positions (B, J, K, 2) m and headings (B, J, K) rad of
-    :func:`arc_states`."""
-    states = arc_states(speed, half_length, yaw_rates, horizon_s, step_s, accel)
-    return states[..., :2], states[..., 2]
-
-
-def arc_states(speed: np.ndarray, half_length: np.ndarray, yaw_rates: np.ndarray,
-               horizon_s: float, step_s: float = DT_MODEL,
-               accel: np.ndarray | None = None) -> torch.Tensor:
-    """(B, J, K, 4) float32: front bumper x, y (m), heading (rad) and speed (m/s), in each
-    target's frame, after holding each of the J yaw rates (rad/s) from ``speed`` (B,) m/s
-    for k · ``step_s``, k = 1 … K (K = horizon / step_s) — at today's speed, or at the
-    acceleration ``accel`` (B,) m/s² (CTRA: a braking car stops and stands)."""
-    t = torch.arange(1, max(round(horizon_s / step_s), 1) + 1, dtype=torch.float32) * step_s
-    b = len(speed)
-    a = torch.zeros(b, dtype=torch.float32) if accel is None else torch.as_tensor(
-        accel, dtype=torch.float32)
-    w = torch.as_tensor(yaw_rates, dtype=torch.float32)
-    state = torch.zeros(b, 1, 1, 4, dtype=torch.float32)
-    state[..., 3] = torch.as_tensor(speed, dtype=torch.float32)[:, None, None]
-    action = torch.stack(torch.broadcast_tensors(a[:, None, None], w[None, :, None]), -1)
-    end = ctra_step(state, action, t)  # (B, J, K, 4) box centres
-    h = torch.as_tensor(half_length, dtype=torch.float32)[:, None, None]
-    head = end[..., 2]
-    return torch.stack([end[..., 0] + h * torch.cos(head), end[..., 1] + h * torch.sin(head),
-                        head, end[..., 3]], -1)
+                    horizon_s: float) -> tuple[torch.Tensor, torch.Tensor]:
+    """Front-bumper positions (B, J, K, 2) m and headings (B, J, K) rad, in each target's
+    frame, after holding each of the J yaw rates (rad/s) at constant ``speed`` (B,) m/s
+    for k · 0.5 s, k = 1 … K (K = horizon / 0.5 s)."""
+    t = torch.arange(1, max(round(horizon_s / DT_MODEL), 1) + 1, dtype=torch.float64) * DT_MODEL
+    w = torch.as_tensor(yaw_rates, dtype=torch.float64)[None, :, None]  # (1, J, 1)
+    v = torch.as_tensor(speed, dtype=torch.float64)[:, None, None]  # (B, 1, 1)
+    head = w * t  # (1, J, K)
+    small = w.abs() < 1e-6
+    safe = torch.where(small, torch.ones_like(w), w)
+    x = torch.where(small, v * t, v * torch.sin(head) / safe)
+    y = torch.where(small, 0.5 * v * w * t * t, v * (1 - torch.cos(head)) / safe)
+    h = torch.as_tensor(half_length, dtype=torch.float64)[:, None, None]
+    x, y = x + h * torch.cos(head), y + h * torch.sin(head)
+    return torch.stack([x, y], -1).float(), head.expand(x.shape).float()
 
 
 ROW_BLOCK = 32  # targets per pass: (block, J·K, S) tensors stay in the caches, and S is

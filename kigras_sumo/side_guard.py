@@ -8,8 +8,7 @@ then stood overlapping for the rest of the hour.
 
 Each box is a rectangle (:func:`_boxes_meet`). The target holds a candidate yaw rate at
 today's speed, the others keep their velocity (in the target's frame); a yaw rate
-conflicts where at any checkpoint (every 0.1 s up to 1 s) the target's box comes within
-``margin_m`` of another's.
+conflicts where at 0.5 s or 1 s the target's box comes within ``margin_m`` of another's.
 Boxes that going straight would meet too (ahead, or touching already) are the safe-speed
 rule's business — braking, not swerving — and mask nothing here.
 
@@ -39,12 +38,10 @@ import numpy as np
 import torch
 
 from kigras_sumo.constants import DT_MODEL
-from kigras_sumo.route_guard import arc_states
+from kigras_sumo.route_guard import arc_checkpoints
 from kigras_sumo.tokens import TokenSet
 
-CHECK_S = 1.0  # checkpoints every MEET_STEP_S up to this …
-MEET_STEP_S = 0.1  # (every 0.5 s, a hard turn crossing behind a passing car touched it
-# between two checkpoints, for 0.15 s: freeway seed 1, 1,224 s, twelfth session)
+CHECK_S = 1.0  # checkpoints every 0.5 s up to this …
 FOLLOWER_S = 2.0  # … and up to this for boxes coming from behind beside the target,
 B_SAFE = 3.0  # … which must not have to brake harder than this (m/s²) for a cut-in …
 MIN_GAP_M = 1.0  # … nor come closer than this
@@ -130,19 +127,18 @@ def _compact(keep: torch.Tensor) -> Callable[[torch.Tensor], torch.Tensor]:
     return take
 
 
-def _gap_acceptance(arc: torch.Tensor, ego_size: tuple[torch.Tensor, torch.Tensor],
-                    others: tuple[torch.Tensor, ...], ahead: torch.Tensor, behind: torch.Tensor,
-                    margin_m: float) -> torch.Tensor:
-    """(B, J) int, per yaw rate the (box, checkpoint) pairs at which its arc (``arc``
-    (B, J, K, 4): centre, heading, speed, :func:`~kigras_sumo.route_guard.arc_states`)
-    puts the target, within a box's width, in front of one coming from behind
-    (``behind`` (B, N)) so close that it would have to brake harder than B_SAFE, or
-    closer than MIN_GAP_M (MOBIL's safety criterion); or behind one ahead (``ahead``)
-    closer than MIN_GAP_M + DT_MODEL · its speed, or so close that the target would have
-    to brake harder than B_SAFE. Others: (centre, velocity (B, N, 2), length, width (B,
-    N)) at constant velocity. Only the boxes beside are computed with."""
+def _gap_acceptance(points: torch.Tensor, heads: torch.Tensor, speed: np.ndarray,
+                    ego_size: tuple[torch.Tensor, torch.Tensor], others: tuple[torch.Tensor, ...],
+                    ahead: torch.Tensor, behind: torch.Tensor, margin_m: float) -> torch.Tensor:
+    """(B, J) int, per yaw rate the (box, checkpoint) pairs at which its arc (centres
+    ``points`` (B, J, K, 2), headings ``heads`` (B, J, K)) puts the target, within a
+    box's width, in front of one coming from behind (``behind`` (B, N)) so close that it
+    would have to brake harder than B_SAFE, or closer than MIN_GAP_M (MOBIL's safety
+    criterion); or behind one ahead (``ahead``) closer than MIN_GAP_M + DT_MODEL · its
+    speed, or so close that the target would have to brake harder than B_SAFE. Others:
+    (centre, velocity (B, N, 2), length, width (B, N)) at constant velocity. Only the
+    boxes beside are computed with."""
     take = _compact(ahead | behind)  # the boxes beside only
-    points, heads, v_arc = arc[..., :2], arc[..., 2], arc[..., 3]
     centre, vel, length, width = (take(x) for x in others)
     sign = take(ahead.float()) - take(behind.float())  # +1 ahead, −1 behind, 0 neither
     e_len, e_wid = ego_size  # (B,)
@@ -154,7 +150,7 @@ def _gap_acceptance(arc: torch.Tensor, ego_size: tuple[torch.Tensor, torch.Tenso
     gap = (s * (o[:, None, :, :, 0] - points[:, :, None, :, 0])
            - 0.5 * (length[:, None, :, None] + e_len[:, None, None, None]))
     passed = gap < -(e_len[:, None] + length)[:, None, :, None]  # gone past by then
-    v = v_arc[:, :, None]  # (B, J, 1, K) the target's speed at each checkpoint
+    v = torch.as_tensor(speed, dtype=torch.float32)[:, None, None, None]
     dv = (s * (v * torch.cos(heads)[:, :, None] - vel[:, None, :, None, 0])).clamp_min(0.0)
     need = dv * dv / (2.0 * (gap - MIN_GAP_M).clamp_min(0.1))
     close = gap < MIN_GAP_M + (s > 0) * DT_MODEL * v
@@ -163,8 +159,7 @@ def _gap_acceptance(arc: torch.Tensor, ego_size: tuple[torch.Tensor, torch.Tenso
 
 
 def steering_conflicts(ts: TokenSet, yaw_rates: np.ndarray, margin_m: float,
-                       shapes: tuple[np.ndarray, ...] | None = None,
-                       accel: np.ndarray | None = None) -> torch.Tensor:
+                       shapes: tuple[np.ndarray, ...] | None = None) -> torch.Tensor:
     """(B, J) bool: the yaw rates with more conflicts than the fewest
     (:func:`steering_counts`) — those that would bring the target into another box, or
     cut in front of one coming from behind beside it, or behind one ahead beside it.
@@ -172,27 +167,23 @@ def steering_conflicts(ts: TokenSet, yaw_rates: np.ndarray, margin_m: float,
     fewest conflicts stay open: steering away from it, not any yaw rate at all, as when
     the rule gave up (measured on the freeway: most collisions with SUMO's cars were
     learned cars drifting into the next lane 5–10 m in front of a faster car)."""
-    count = steering_counts(ts, yaw_rates, margin_m, shapes, accel)
+    count = steering_counts(ts, yaw_rates, margin_m, shapes)
     return count > count.min(-1, keepdim=True).values
 
 
 def steering_counts(ts: TokenSet, yaw_rates: np.ndarray, margin_m: float,
-                    shapes: tuple[np.ndarray, ...] | None = None,
-                    accel: np.ndarray | None = None) -> torch.Tensor:
+                    shapes: tuple[np.ndarray, ...] | None = None) -> torch.Tensor:
     """(B, J) int, per yaw rate its conflicts — (box, checkpoint) pairs at which it would
     bring the target into another box within CHECK_S, or cut in front of one coming from
     behind beside it, or behind one ahead beside it, within FOLLOWER_S
     (:func:`_gap_acceptance`). A box ahead that going straight meets too counts nothing
     (braking's business); the gap acceptance of the ones beside counts against straight
     on too, so that a car already angled across the lane line steers back. ``shapes``:
-    :func:`box_shapes` of ``ts`` if computed. ``accel`` (B,) m/s²: the braking the
-    target's arcs are driven at (the least the safe-speed rule leaves; None: today's
-    speed) — a car that must brake stays beside the car it would have passed."""
+    :func:`box_shapes` of ``ts`` if computed."""
     centre, heading, length, width = (torch.as_tensor(a, dtype=torch.float32)
                                       for a in shapes or box_shapes(ts))
     speed = np.maximum(ts.agent_velocity[:, 0, 0].astype(np.float64), 0.0)
-    zero = np.zeros(len(speed))
-    coarse = arc_states(speed, zero, yaw_rates, FOLLOWER_S, accel=accel)
+    points, heads = arc_checkpoints(speed, np.zeros(len(speed)), yaw_rates, FOLLOWER_S)
     near = _near_boxes(ts, centre, speed)  # (B, N) indices of the boxes within reach
     pick = lambda x: torch.gather(x[:, 1:], 1, near)  # noqa: E731 - (B, Ka) → (B, N)
     vel = torch.as_tensor(ts.agent_velocity[:, 1:], dtype=torch.float32)
@@ -202,11 +193,10 @@ def steering_counts(ts: TokenSet, yaw_rates: np.ndarray, margin_m: float,
     front = _ahead_beside(c, pick(heading), width[:, :1], pick(width))  # (B, N)
     w_o = pick(width)
     valid = torch.gather(torch.as_tensor(ts.agent_mask[:, 1:]), 1, near)  # (B, N)
-    gap_kept = _gap_acceptance(coarse, (length[:, 0], width[:, 0]),
+    gap_kept = _gap_acceptance(points, heads, speed, (length[:, 0], width[:, 0]),
                                (c, vel, pick(length), w_o), front & valid, rear & valid,
                                margin_m)
-    fine = arc_states(speed, zero, yaw_rates, CHECK_S, MEET_STEP_S, accel)
-    met = _meetings(fine[..., :2], fine[..., 2], speed, (length[:, 0], width[:, 0]),
+    met = _meetings(points, heads, speed, (length[:, 0], width[:, 0]),
                     (c, vel, pick(heading), pick(length), w_o), valid, rear,
                     int(np.abs(yaw_rates).argmin()), margin_m)
     return met + gap_kept  # (B, J) conflicts per yaw rate
@@ -217,7 +207,7 @@ def _meetings(points: torch.Tensor, heads: torch.Tensor, speed: np.ndarray,
               valid: torch.Tensor, rear: torch.Tensor, straight: int, margin_m: float
               ) -> torch.Tensor:
     """(B, J) int, per yaw rate the boxes its arc (``points`` (B, J, K, 2), ``heads``
-    (B, J, K), every MEET_STEP_S up to CHECK_S) brings the target's box within ``margin_m`` of
+    (B, J, K), the first CHECK_S of it) brings the target's box within ``margin_m`` of
     (:func:`_boxes_meet`), another box (centre, velocity (B, N, 2), heading, length, width
     (B, N)) moving at constant velocity — unless going straight (yaw rate index
     ``straight``) meets it too and it is not coming from behind beside (``rear``):
@@ -234,13 +224,13 @@ def _meetings(points: torch.Tensor, heads: torch.Tensor, speed: np.ndarray,
     centre, vel, heading, length, width = (take(x) for x in (centre, vel, heading, length,
                                                                width))
     could, rear = take(could.float()) > 0, take(rear.float()) > 0
-    k = points.shape[2]
-    t = torch.arange(1, k + 1, dtype=torch.float32) * (CHECK_S / k)  # (k,)
+    k = round(CHECK_S / DT_MODEL)
+    t = torch.arange(1, k + 1, dtype=torch.float32) * DT_MODEL  # (k,)
     moved = centre[:, :, None] + vel[:, :, None] * t[None, None, :, None]  # (B, n, k, 2)
-    d = moved[:, None] - points[:, :, None]  # (B, J, n, k, 2)
+    d = moved[:, None] - points[:, :, None, :k]  # (B, J, n, k, 2)
     ego_half = (0.5 * e_len[:, None, None, None], 0.5 * e_wid[:, None, None, None])
     other_half = (0.5 * length[:, None, :, None], 0.5 * width[:, None, :, None])
-    hit = _boxes_meet(d, heads[:, :, None], heading[:, None, :, None], ego_half, other_half,
+    hit = _boxes_meet(d, heads[:, :, None, :k], heading[:, None, :, None], ego_half, other_half,
                       margin_m).any(-1)  # (B, J, n)
     hit &= could[:, None, :]
     ahead = hit[:, [straight]] & ~rear[:, None]  # in the way of going straight: braking's

@@ -53,14 +53,13 @@ def _boxes(ts, k: int, with_slot: bool = False) -> list:
 
 def _view(sim, vid: str, k: int, logits, ts, cfg, vocab, fence, leaders=None) -> dict:
     """One decision of car ``vid`` (row ``k``): see the module docstring."""
-    from kigras_sumo.guard import leader_ahead, required_braking
+    from kigras_sumo.guard import leader_ahead
     from kigras_sumo.lane_fence import fence_mask
     from kigras_sumo.route_guard import off_route
     from kigras_sumo.side_guard import steering_counts
 
     w, one = vocab.yaw_rate_values, ts.rows(slice(k, k + 1))
-    braking = required_braking(torch.isinf(logits[k:k + 1]), vocab)  # as the guard's arcs
-    count = steering_counts(one, w, cfg.steer_margin_m, accel=braking)[0].numpy()
+    count = steering_counts(one, w, cfg.steer_margin_m)[0].numpy()
     side = count > count.min()
     route = off_route(one, w, cfg.route_margin_m, cfg.route_heading_deg, cfg.route_horizon_s,
                       cfg.route_tolerance_m)[0].numpy()
