@@ -161,6 +161,7 @@ def _add_train(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--out", required=True, type=Path, help="run directory")
     p.add_argument("--config", type=Path, help="TOML file with [model] and [train] tables")
     p.add_argument("--epochs", type=int, help="override train.epochs")
+    p.add_argument("--steps", type=int, help="override train.steps (optimiser steps in all)")
     p.add_argument("--time-budget", type=float, help="override train.time_budget_s (seconds)")
     p.set_defaults(run=_run_train)
 
@@ -204,10 +205,12 @@ def _run_train(args: argparse.Namespace) -> int:
     try:
         if args.epochs is not None:
             train_cfg = replace(train_cfg, epochs=args.epochs)
+        if args.steps is not None:
+            train_cfg = replace(train_cfg, steps=args.steps)
         if args.time_budget is not None:
             train_cfg = replace(train_cfg, time_budget_s=args.time_budget)
     except ValueError as e:
-        raise DataError("--epochs/--time-budget", str(e)) from None
+        raise DataError("--epochs/--steps/--time-budget", str(e)) from None
     summary = train(args.data, args.out, model_cfg, train_cfg)
     val = summary["val"]
     print(f"\n{summary['steps']} steps, {summary['epochs']} epochs, "

@@ -28,9 +28,11 @@ from kigras_sumo.model import KigrasModel, ModelConfig
 
 @dataclass(frozen=True)
 class TrainConfig:
-    """batch_size: windows per step (summed over ranks); lr: OneCycle peak; epochs; or
-    stop after ``time_budget_s`` seconds (the schedule is then fitted to the budget
-    measured on the first steps); ``max_train_sources``: cap on windows (0 = all).
+    """batch_size: windows per step (summed over ranks); lr: OneCycle peak; epochs, or
+    ``steps`` optimiser steps in all (0: epochs × steps per epoch); or stop after
+    ``time_budget_s`` seconds (the schedule is then fitted to the budget measured on the
+    first steps; with ``steps`` too, whichever ends first); ``max_train_sources``: cap
+    on windows (0 = all).
 
     prev_dropout: the share of steps whose previous action is replaced by the start token
     (the model must then read the scene, not copy its last action — against the copycat
@@ -41,6 +43,7 @@ class TrainConfig:
     lr: float = 2e-4
     weight_decay: float = 0.01
     epochs: int = 10
+    steps: int = 0
     pct_start: float = 0.1
     grad_clip: float = 1.0
     seed: int = 0
@@ -52,8 +55,9 @@ class TrainConfig:
     init: str = ""
 
     def __post_init__(self) -> None:
-        if self.batch_size < 1 or self.lr <= 0 or self.epochs < 1:
-            raise ValueError("TrainConfig: batch_size, lr and epochs must be positive")
+        if self.batch_size < 1 or self.lr <= 0 or self.epochs < 1 or self.steps < 0:
+            raise ValueError("TrainConfig: batch_size, lr and epochs must be positive, "
+                             "steps ≥ 0")
         if not 0.0 <= self.prev_dropout < 1.0:
             raise ValueError("TrainConfig: prev_dropout must be in [0, 1)")
         bad = [k for k, v in self.site_weights.items()
@@ -149,8 +153,9 @@ class _Log:
 
 
 def _plan_steps(cfg: TrainConfig, steps_per_epoch: int, probe) -> int:
-    """Total optimiser steps: epochs × steps per epoch, or what fits the time budget."""
-    total = cfg.epochs * steps_per_epoch
+    """Total optimiser steps: ``steps``, or epochs × steps per epoch; at most what fits
+    the time budget."""
+    total = cfg.steps or cfg.epochs * steps_per_epoch
     if cfg.time_budget_s > 0:
         t = time.perf_counter()
         for _ in range(3):

@@ -62,6 +62,16 @@ def test_training_lowers_the_loss_writes_and_resumes(tmp_path, shards):
     assert resumed["epochs"] == 12 and resumed["steps"] > summary["steps"]
 
 
+def test_a_fixed_number_of_steps(tmp_path, shards):
+    run = tmp_path / "steps"
+    assert main(["train", "--data", str(shards), "--out", str(run),
+                 "--config", str(_config(tmp_path, 10)), "--steps", "7"]) == 0
+    summary = json.loads((run / "summary.json").read_text())
+    assert summary["steps"] == 7 and summary["train_config"]["steps"] == 7
+    assert main(["train", "--data", str(shards), "--out", str(tmp_path / "r"),
+                 "--config", str(_config(tmp_path, 10)), "--steps", "-1"]) == 2
+
+
 def test_fine_tuning_from_a_model_with_previous_actions_hidden(tmp_path, shards):
     from kigras_sumo.load import load_model
 

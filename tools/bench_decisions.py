@@ -1,6 +1,7 @@
 """Benchmark model decisions (token building + forward with KV cache + sampling); JSON out.
 
-    python tools/bench_decisions.py [--model PATH] [--batches 1,8,64,512,2048] [--guard] [--out F]
+    python tools/bench_decisions.py [--model PATH] [--batches 1,8,64,512,2048] [--guard]
+                                    [--products-batch 512] [--out F]
 
 A decision is what the simulator asks of the model for one vehicle every 0.5 s: build its
 token set from the world, fuse the scene, one cached temporal step, sample an action. The
@@ -11,7 +12,10 @@ and after the batches), and the ratio of the model's achieved FLOP/s to that roo
 Decisions use torch's threads (``OMP_NUM_THREADS``; the encoder's chunks, the guard's rows
 and the nucleus sort run on them side by side).
 ``--guard``: with the safety guard (all its token-side rules) between the forward and the
-sampling, as ``run --guard`` decides.
+sampling, as ``run --guard`` decides. ``one_thread_products`` (at ``--products-batch``):
+on one thread, the GEMM peak, the decision's share of it, and its matrix products replayed
+alone at their own shapes (``product_roofline.py``) — the share of the peak this model's
+thin products reach at all, a ceiling for the decision's.
 """
 
 from __future__ import annotations
@@ -27,6 +31,7 @@ import torch
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from bench_kinematics import emit, machine  # noqa: E402
 from bench_tokens import make_grid, random_world  # noqa: E402
+from product_roofline import count_cpu_attention, record_products, replay  # noqa: E402
 
 from kigras_sumo.actions import ActionVocab  # noqa: E402
 from kigras_sumo.data.sumo_network import lane_signals, read_network  # noqa: E402
@@ -68,22 +73,11 @@ def decide(model, cache, world, targets, static, signals, route, prev, gen, guar
                           slot_rows_of(ts, targets, len(world.valid))).actions
 
 
-def _count_cpu_attention() -> None:
-    """Teach torch's flop counter the CPU flash-attention kernel (it counts the CUDA ones
-    only and would report 0 for every attention of the model on a CPU)."""
-    from torch.utils import flop_counter as fc
-
-    op = torch.ops.aten._scaled_dot_product_flash_attention_for_cpu
-    if op not in fc.flop_registry and op.default not in fc.flop_registry:
-        fc.register_flop_formula(op)(lambda q, k, v, *_, out_shape=None, **__:
-                                     fc.sdpa_flop_count(q, k, v))
-
-
 def flops_per_decision(model, cache, args) -> float:
     """FLOPs of one decision (torch's counter: the matrix products and the attention)."""
     from torch.utils.flop_counter import FlopCounterMode
 
-    _count_cpu_attention()
+    count_cpu_attention()
     threads = torch.get_num_threads()
     torch.set_num_threads(1)  # the counter sees this thread only: no chunks on others
     try:
@@ -94,6 +88,33 @@ def flops_per_decision(model, cache, args) -> float:
     return fc.get_total_flops() / len(args[1])
 
 
+def one_thread_products(model, cache, call, trials: int = 5) -> dict:
+    """On one thread: the GEMM peak, one decision's time and FLOP/s, and its matrix
+    products replayed alone at their own shapes (:mod:`product_roofline`) — how much of
+    the peak the model's shapes allow at all, and how much of a decision they are."""
+    threads = torch.get_num_threads()
+    torch.set_num_threads(1)
+    try:
+        peak = gemm_flops()
+        decide(model, cache, *call)
+        best = float("inf")
+        for _ in range(trials):
+            t = time.perf_counter()
+            decide(model, cache, *call)
+            best = min(best, time.perf_counter() - t)
+        flops, products_s = replay(record_products(lambda: decide(model, cache, *call)),
+                                   trials)
+    finally:
+        torch.set_num_threads(threads)
+    total = flops_per_decision(model, cache, call) * len(call[1])
+    return {"batch": len(call[1]), "gemm_fp32_flops_1_thread": peak,
+            "decision_s": best, "decision_flops": total,
+            "decision_fraction_of_gemm": total / best / peak,
+            "products_s": products_s, "products_flops": flops,
+            "products_fraction_of_gemm": flops / products_s / peak,
+            "products_share_of_decision_time": products_s / best}
+
+
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--model", type=Path, help="model file (default: the shipped model, "
@@ -101,6 +122,8 @@ def main() -> int:
     ap.add_argument("--batches", default="1,8,64,256,512,1024,2048")
     ap.add_argument("--repeat-s", type=float, default=3.0, help="seconds per batch size")
     ap.add_argument("--guard", action="store_true", help="with the safety guard")
+    ap.add_argument("--products-batch", type=int, default=512,
+                    help="batch of the one-thread product replay (0: none)")
     ap.add_argument("--out", type=Path)
     args = ap.parse_args()
     guard = GuardConfig() if args.guard else None
@@ -118,7 +141,7 @@ def main() -> int:
     rng = np.random.default_rng(0)
     gen = torch.Generator().manual_seed(0)
     roof = gemm_flops()  # measured again after the batches; the higher of the two counts
-    rows = []
+    rows, products = [], None
     for b in map(int, args.batches.split(",")):
         world = random_world(net.roadmap, max(b, 500), rng)
         targets = np.arange(b)
@@ -135,6 +158,8 @@ def main() -> int:
         fl = flops_per_decision(model, cache, call)
         rows.append({"batch": b, "decisions_per_s": b / el, "seconds_per_call": el,
                      "flops_per_decision": fl, "achieved_flops": fl * b / el})
+        if b == args.products_batch:
+            products = one_thread_products(model, cache, call)
         print(f"batch {b:5d}: {b / el:9.0f} decisions/s, {fl / 1e6:.1f} MFLOP each",
               file=sys.stderr)
     roof = max(roof, gemm_flops())
@@ -144,7 +169,13 @@ def main() -> int:
               f"({roof / 1e9:.1f} GFLOP/s)", file=sys.stderr)
     result = {"machine": machine(), "model": which, "threads": torch.get_num_threads(),
               "guard": args.guard,
-              "gemm_fp32_flops": roof, "rows": rows}
+              "gemm_fp32_flops": roof, "rows": rows, "one_thread_products": products}
+    if products:
+        print(f"one thread, batch {products['batch']}: the decision at "
+              f"{products['decision_fraction_of_gemm']:.1%} of the GEMM peak, its products "
+              f"alone at {products['products_fraction_of_gemm']:.1%} "
+              f"({products['products_share_of_decision_time']:.0%} of its time)",
+              file=sys.stderr)
     emit(result, args.out)
     return 0
 
