@@ -115,6 +115,28 @@ def one_thread_products(model, cache, call, trials: int = 5) -> dict:
             "products_share_of_decision_time": products_s / best}
 
 
+def decision_world() -> tuple:
+    """The benchmark's road network (a generated 12 × 12 grid), its StaticMap and its
+    (signal-free) lane signals."""
+    import tempfile
+
+    with tempfile.TemporaryDirectory() as tmp:
+        net = read_network(make_grid(Path(tmp) / "g.net.xml", 12))
+    return net, StaticMap.build(net.roadmap), lane_signals(net, {})
+
+
+def decision_inputs(world3: tuple, model, b: int, rng: np.random.Generator,
+                    gen: torch.Generator, guard: GuardConfig | None = None) -> tuple:
+    """A fresh KV cache and ``decide``'s arguments for ``b`` targets in a random world of
+    max(b, 500) agents on :func:`decision_world`'s network (5 % of its lanes on route)."""
+    net, static, signals = world3
+    world = random_world(net.roadmap, max(b, 500), rng)
+    route = rng.random((b, len(net.roadmap.lane_ids))) < 0.05
+    cache = TemporalCache(model, capacity=max(b, 500))
+    prev = torch.full((b,), model.cfg.start_token)
+    return cache, (world, np.arange(b), static, signals, route, prev, gen, guard)
+
+
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--model", type=Path, help="model file (default: the shipped model, "
@@ -132,23 +154,13 @@ def main() -> int:
         which = str(args.model or "default")
     except Exception:  # noqa: BLE001 - benchmark an untrained net when none is shipped
         model, which = KigrasModel(ModelConfig()).eval(), "untrained"
-    import tempfile
-
-    with tempfile.TemporaryDirectory() as tmp:
-        net = read_network(make_grid(Path(tmp) / "g.net.xml", 12))
-    static = StaticMap.build(net.roadmap)
-    signals = lane_signals(net, {})
+    world3 = decision_world()
     rng = np.random.default_rng(0)
     gen = torch.Generator().manual_seed(0)
     roof = gemm_flops()  # measured again after the batches; the higher of the two counts
     rows, products = [], None
     for b in map(int, args.batches.split(",")):
-        world = random_world(net.roadmap, max(b, 500), rng)
-        targets = np.arange(b)
-        route = rng.random((b, len(net.roadmap.lane_ids))) < 0.05
-        cache = TemporalCache(model, capacity=max(b, 500))
-        prev = torch.full((b,), model.cfg.start_token)
-        call = (world, targets, static, signals, route, prev, gen, guard)
+        cache, call = decision_inputs(world3, model, b, rng, gen, guard)
         decide(model, cache, *call)  # warm up
         n, t = 0, time.perf_counter()
         while time.perf_counter() - t < args.repeat_s:

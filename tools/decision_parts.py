@@ -14,7 +14,6 @@ from __future__ import annotations
 
 import argparse
 import sys
-import tempfile
 import time
 from pathlib import Path
 
@@ -22,24 +21,23 @@ import numpy as np
 import torch
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
+from bench_decisions import decision_inputs, decision_world  # noqa: E402
 from bench_kinematics import emit, machine  # noqa: E402
-from bench_tokens import make_grid, random_world  # noqa: E402
 
 from kigras_sumo.actions import ActionVocab  # noqa: E402
-from kigras_sumo.data.sumo_network import lane_signals, read_network  # noqa: E402
 from kigras_sumo.guard import GuardConfig  # noqa: E402
 from kigras_sumo.joint_guard import guarded_sample, slot_rows_of  # noqa: E402
-from kigras_sumo.kvcache import TemporalCache  # noqa: E402
 from kigras_sumo.load import load_model  # noqa: E402
 from kigras_sumo.rollout import token_batch  # noqa: E402
 from kigras_sumo.sampling import SamplingConfig, sample  # noqa: E402
-from kigras_sumo.tokens import StaticMap, build_tokens  # noqa: E402
+from kigras_sumo.tokens import build_tokens  # noqa: E402
 
 
 @torch.inference_mode()
-def parts(setup: dict, calls: int, guard: GuardConfig | None) -> dict[str, float]:
-    """Median seconds of each part of a decision over ``calls`` calls (after two)."""
-    world, targets, static, signals, route, model, cache, prev, gen = setup.values()
+def parts(model, cache, call: tuple, calls: int) -> dict[str, float]:
+    """Median seconds of each part of a decision (``call``: bench_decisions.decide's
+    arguments) over ``calls`` calls (after two)."""
+    world, targets, static, signals, route, prev, gen, guard = call
     times: dict[str, list[float]] = {}
 
     def timed(name, fn, *args):
@@ -72,20 +70,14 @@ def main() -> int:
     ap.add_argument("--out", type=Path)
     args = ap.parse_args()
     model = load_model(None)
-    with tempfile.TemporaryDirectory() as tmp:
-        net = read_network(make_grid(Path(tmp) / "g.net.xml", 12))
-    rng = np.random.default_rng(0)
+    guard = GuardConfig() if args.guard else None
     b = args.batch
-    setup = {"world": random_world(net.roadmap, max(b, 500), rng), "targets": np.arange(b),
-             "static": StaticMap.build(net.roadmap), "signals": lane_signals(net, {}),
-             "route": rng.random((b, len(net.roadmap.lane_ids))) < 0.05, "model": model,
-             "cache": TemporalCache(model, capacity=max(b, 500)),
-             "prev": torch.full((b,), model.cfg.start_token),
-             "gen": torch.Generator().manual_seed(0)}
+    cache, call = decision_inputs(decision_world(), model, b, np.random.default_rng(0),
+                                  torch.Generator().manual_seed(0), guard)
     rows = []
     for n in map(int, args.threads.split(",")):
         torch.set_num_threads(n)
-        p = parts(setup, args.calls, GuardConfig() if args.guard else None)
+        p = parts(model, cache, call, args.calls)
         total = sum(p.values())
         rows.append({"threads": n, "seconds": p, "total_s": total, "decisions_per_s": b / total})
         print(f"{n} threads: " + ", ".join(f"{k} {1e3 * v:.1f}" for k, v in p.items())
