@@ -38,7 +38,7 @@ def collect(root: Path) -> dict:
 
 def cell(rows: dict, key: str) -> str:
     values = [r[key] for r in rows["seeds"].values()]
-    mean = sum(values) / len(values)
+    mean = rows["mean"][key]
     if len(values) == 1:
         return f"{mean:.3f}"
     return f"{mean:.3f} ({min(values):.3f}–{max(values):.3f})"
