@@ -189,13 +189,31 @@ def guard_logits(logits: torch.Tensor, ts: TokenSet, cfg: GuardConfig,
                  leaders: tuple[np.ndarray, np.ndarray] | None = None,
                  fence: tuple[np.ndarray, ...] | None = None,
                  hard: torch.Tensor | None = None) -> tuple[torch.Tensor, torch.Tensor]:
-    """:func:`guard_rows` (see there) of a batch, BLOCK_ROWS targets at a time, the blocks
-    spread over torch's threads (each target's rules see only its own row: the same
-    result as one pass)."""
-    parts = _by_blocks(lambda r: guard_rows(logits[r], ts.rows(r), cfg, vocab,
-                                            take_rows(leaders, r), take_rows(fence, r),
-                                            None if hard is None else hard[r]), len(logits))
-    return torch.cat([p[0] for p in parts]), torch.cat([p[1] for p in parts])
+    """:func:`guard_rows` (see there) of a batch: :func:`apply_mask` of
+    :func:`guard_mask`."""
+    return apply_mask(logits, guard_mask(ts, cfg, vocab, leaders, fence, hard))
+
+
+def guard_mask(ts: TokenSet, cfg: GuardConfig, vocab: ActionVocab = ActionVocab(),
+               leaders: tuple[np.ndarray, np.ndarray] | None = None,
+               fence: tuple[np.ndarray, ...] | None = None,
+               hard: torch.Tensor | None = None) -> torch.Tensor:
+    """(B, A) bool on the CPU, the actions the guard removes (:func:`unsafe_rows`), BLOCK_ROWS
+    targets at a time, the blocks spread over torch's threads (each target's rules see
+    only its own row: the same result as one pass). The rules read the tokens, ``leaders``
+    and ``fence``, never the model's logits: a caller may compute them while the model
+    runs (:func:`~kigras_sumo.parallel.beside`)."""
+    return torch.cat(_by_blocks(lambda r: unsafe_rows(
+        ts.rows(r), cfg, vocab, take_rows(leaders, r), take_rows(fence, r),
+        None if hard is None else hard[r]), len(ts.agent_mask)))
+
+
+def apply_mask(logits: torch.Tensor, unsafe: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
+    """``logits`` (B, A) with the ``unsafe`` (B, A bool) actions set to −inf, and the
+    probability mass (B,) the model had put on them."""
+    unsafe = unsafe.to(logits.device)
+    removed = (torch.softmax(logits.float(), -1) * unsafe).sum(-1)
+    return logits.masked_fill(unsafe, float("-inf")), removed
 
 
 def hard_lateral(ts: TokenSet, cfg: GuardConfig, vocab: ActionVocab = ActionVocab(),
@@ -228,8 +246,17 @@ def guard_rows(logits: torch.Tensor, ts: TokenSet, cfg: GuardConfig,
                leaders: tuple[np.ndarray, np.ndarray] | None = None,
                fence: tuple[np.ndarray, ...] | None = None,
                hard: torch.Tensor | None = None) -> tuple[torch.Tensor, torch.Tensor]:
-    """Logits (B, A) with the unsafe actions set to −inf, and the probability mass (B,)
-    the model had put on them (0 where the guard left the choice alone).
+    """Logits (B, A) with the unsafe actions (:func:`unsafe_rows`) set to −inf, and the
+    probability mass (B,) the model had put on them (0 where the guard left the choice
+    alone), all rows in one pass."""
+    return apply_mask(logits, unsafe_rows(ts, cfg, vocab, leaders, fence, hard))
+
+
+def unsafe_rows(ts: TokenSet, cfg: GuardConfig, vocab: ActionVocab = ActionVocab(),
+                leaders: tuple[np.ndarray, np.ndarray] | None = None,
+                fence: tuple[np.ndarray, ...] | None = None,
+                hard: torch.Tensor | None = None) -> torch.Tensor:
+    """(B, A) bool, the actions the guard removes — never all of a row's.
 
     ``leaders``: more (gap (B,) m, speed (B,) m/s) leaders known by other means — in SUMO,
     the leader along the vehicle's lanes beyond the tokens' 50 m, red lights, give-way
@@ -241,18 +268,17 @@ def guard_rows(logits: torch.Tensor, ts: TokenSet, cfg: GuardConfig,
     leave (:func:`_lateral`). ``hard``: :func:`hard_lateral` of these rows if computed."""
     v = ts.agent_velocity[:, 0, 0].astype(np.float64)
     shapes = box_shapes(ts)  # every rule's view of the boxes, computed once
-    unsafe = _longitudinal(ts, v, cfg, vocab, leaders, shapes).to(logits.device)
-    unsafe |= _turning_on_the_spot(v, cfg, vocab, logits.device)
+    unsafe = _longitudinal(ts, v, cfg, vocab, leaders, shapes)
+    unsafe |= _turning_on_the_spot(v, cfg, vocab)
     lateral = _lateral(ts, cfg, vocab, shapes,
                        _hard_rows(ts, cfg, vocab, fence) if hard is None else hard)
     if lateral is not None:
-        unsafe |= lateral.to(logits.device).repeat(1, vocab.num_accel)
+        unsafe |= lateral.repeat(1, vocab.num_accel)
     # rules that leave nothing (steering back needs a turn the speed does not allow):
     # brake hard, straight on
     stop = int(vocab.token(0, int(np.abs(vocab.yaw_rate_values).argmin())))
     unsafe[:, stop] &= ~unsafe.all(-1)
-    removed = (torch.softmax(logits.float(), -1) * unsafe).sum(-1)
-    return logits.masked_fill(unsafe, float("-inf")), removed
+    return unsafe
 
 
 def _hard_rows(ts: TokenSet, cfg: GuardConfig, vocab: ActionVocab,
@@ -365,17 +391,16 @@ def _first_wins(first: torch.Tensor | None, second: torch.Tensor | None
     return torch.where(both.all(-1, keepdim=True), first, both)
 
 
-def _turning_on_the_spot(v: np.ndarray, cfg: GuardConfig, vocab: ActionVocab,
-                         device: torch.device) -> torch.Tensor:
+def _turning_on_the_spot(v: np.ndarray, cfg: GuardConfig, vocab: ActionVocab) -> torch.Tensor:
     """(B, A) bool: actions whose yaw rate exceeds the faster of the speeds at the start
     and end of the step over ``min_turn_radius_m`` (+ half a yaw-rate bin) — CTRA turns a
     standing car on the spot, a car cannot (measured: queued learned cars turned 12–34°
     while standing and blocked the lane beside)."""
     if not cfg.min_turn_radius_m:
-        return torch.zeros(len(v), len(vocab), dtype=torch.bool, device=device)
+        return torch.zeros(len(v), len(vocab), dtype=torch.bool)
     a = vocab.accel_values  # action id = accel index · num_yaw_rate + yaw-rate index
     fastest = np.maximum(v[:, None], v[:, None] + a[None] * DT_MODEL).clip(min=0.0)  # (B, Na)
     half_bin = 0.5 * (vocab.yaw_rate_max - vocab.yaw_rate_min) / (vocab.num_yaw_rate - 1)
     limit = fastest / cfg.min_turn_radius_m + half_bin
     turn = np.abs(vocab.yaw_rate_values)[None, None] > limit[..., None]  # (B, Na, Nw)
-    return torch.as_tensor(turn.reshape(len(v), -1), device=device)
+    return torch.as_tensor(turn.reshape(len(v), -1))

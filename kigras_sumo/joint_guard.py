@@ -26,7 +26,14 @@ import numpy as np
 import torch
 
 from kigras_sumo.actions import ActionVocab
-from kigras_sumo.guard import GuardConfig, guard_logits, hard_lateral, take_rows
+from kigras_sumo.guard import (
+    GuardConfig,
+    apply_mask,
+    guard_logits,
+    guard_mask,
+    hard_lateral,
+    take_rows,
+)
 from kigras_sumo.kinematics import ctra_step
 from kigras_sumo.sampling import SamplingConfig, sample
 from kigras_sumo.tokens import TokenSet
@@ -127,6 +134,24 @@ def subset_guard(cfg: GuardConfig, vocab: ActionVocab,
 
 
 @dataclass(frozen=True)
+class FirstLook:
+    """What the guard removes before it sees the model's logits (:func:`first_look`)."""
+
+    unsafe: torch.Tensor  # (B, A) bool, the actions removed (guard_mask)
+    hard: torch.Tensor | None  # (B, J) bool, the hard lateral rules' yaw rates (both looks')
+
+
+def first_look(ts: TokenSet, cfg: GuardConfig, vocab: ActionVocab,
+               leaders: tuple[np.ndarray, ...] | None = None,
+               fence: tuple[np.ndarray, ...] | None = None) -> FirstLook:
+    """The first look's masks of the B targets of ``ts`` with ``leaders`` and ``fence``
+    (:func:`~kigras_sumo.guard.guard_mask`): they read the world, not the logits, so a
+    caller may compute them while the model runs."""
+    hard = hard_lateral(ts, cfg, vocab, fence) if cfg.second_look else None
+    return FirstLook(guard_mask(ts, cfg, vocab, leaders, fence, hard), hard)
+
+
+@dataclass(frozen=True)
 class GuardedDraw:
     """The actions (B,) drawn under the guard, and how many targets it touched."""
 
@@ -140,16 +165,18 @@ def guarded_sample(logits: torch.Tensor, ts: TokenSet, cfg: GuardConfig, vocab: 
                    sampling: SamplingConfig, generator: torch.Generator | None,
                    state: np.ndarray, slot_rows: np.ndarray,
                    leaders: tuple[np.ndarray, ...] | None = None,
-                   fence: tuple[np.ndarray, ...] | None = None) -> GuardedDraw:
-    """Draw from the guarded ``logits`` (B, A) (:func:`~kigras_sumo.guard.guard_logits`
-    with ``leaders`` and ``fence``), then — ``cfg.second_look`` — look again
-    (:func:`second_look`; ``state`` (B, 4) the targets now, ``slot_rows``
+                   fence: tuple[np.ndarray, ...] | None = None,
+                   first: FirstLook | None = None) -> GuardedDraw:
+    """Draw from the guarded ``logits`` (B, A) (:func:`first_look` with ``leaders`` and
+    ``fence``, or ``first`` if the caller computed it), then — ``cfg.second_look`` — look
+    again (:func:`second_look`; ``state`` (B, 4) the targets now, ``slot_rows``
     :func:`slot_rows_of`). The one way both SUMO and the NGSIM rollouts decide."""
-    hard = hard_lateral(ts, cfg, vocab, fence) if cfg.second_look else None  # both looks'
-    masked, removed = guard_logits(logits, ts, cfg, vocab, leaders, fence, hard)
+    if first is None:
+        first = first_look(ts, cfg, vocab, leaders, fence)
+    masked, removed = apply_mask(logits, first.unsafe)
     act, looked, redrawn = sample(masked, sampling, generator), 0, 0
     if cfg.second_look:
         act, looked, redrawn = second_look(logits, act, ts, slot_rows, state,
-                                           subset_guard(cfg, vocab, leaders, fence, hard),
+                                           subset_guard(cfg, vocab, leaders, fence, first.hard),
                                            sampling, generator, vocab, masked)
     return GuardedDraw(act, int((removed >= 0.01).sum()), looked, redrawn)

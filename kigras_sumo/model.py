@@ -22,6 +22,7 @@ sequence with a KV cache (see :mod:`kigras_sumo.kvcache`).
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import asdict, dataclass
 
 import torch
@@ -237,25 +238,32 @@ class KigrasModel(nn.Module):
     INFERENCE_CHUNK = 64  # step tokens fused at once without grad: stays in the caches
 
     def encode(self, b: StepBatch) -> torch.Tensor:
-        """Scene tokens (B, T, d) of every step of the batch.
-
-        Without grad and with one step per sequence (a decision) and more sequences than
-        INFERENCE_CHUNK per thread, in chunks of INFERENCE_CHUNK sequences of similar
-        agent counts (each trimmed to its own busiest), fused side by side on torch's
-        threads, one each (:func:`~kigras_sumo.parallel.thread_map`): the same result as
-        one pass, measured 10–15 % faster on two cores from 256 sequences on (as fast at
-        128; fewer go in one pass on all threads)."""
-        n = b.prev.numel()
+        """Scene tokens (B, T, d) of every step of the batch: :meth:`fuse` of the chunks of
+        :meth:`encode_chunks`, side by side on torch's threads, one each
+        (:func:`~kigras_sumo.parallel.thread_map`)."""
         workers = torch.get_num_threads()
-        if torch.is_grad_enabled() or b.prev.shape[1] != 1 or \
-                n <= self.INFERENCE_CHUNK * workers:
-            return self._encode(b)
+        chunks, join = self.encode_chunks(b, workers)
+        return join(thread_map(self.fuse, chunks, workers))
+
+    def encode_chunks(self, b: StepBatch, workers: int) -> tuple[list[StepBatch], Callable]:
+        """:meth:`encode` in parts: the batch's chunks and ``join``, which makes the scene
+        tokens (B, T, d) of the batch from :meth:`fuse` of each chunk, in order. Without
+        grad, with one step per sequence (a decision) and more sequences than
+        INFERENCE_CHUNK per worker, chunks of INFERENCE_CHUNK sequences of similar agent
+        counts (each trimmed to its own busiest): the same result as one pass, measured
+        10–15 % faster on two cores from 256 sequences on (as fast at 128); else the
+        batch whole."""
+        n = b.prev.numel()
+        if (torch.is_grad_enabled() or b.prev.shape[1] != 1
+                or n <= self.INFERENCE_CHUNK * workers):
+            return [b], lambda parts: parts[0]
         order = b.agent_mask.sum((1, 2)).argsort(stable=True)
         chunks = [StepBatch(**{k: v[order[r]] for k, v in b.__dict__.items()})
                   for r in row_blocks(n, self.INFERENCE_CHUNK)]
-        return torch.cat(thread_map(self._encode, chunks, workers))[order.argsort()]
+        return chunks, lambda parts: torch.cat(parts)[order.argsort()]
 
-    def _encode(self, b: StepBatch) -> torch.Tensor:
+    def fuse(self, b: StepBatch) -> torch.Tensor:
+        """Scene tokens (B, T, d) of the batch in one pass (:meth:`encode` may split it)."""
         b = b.trimmed()
         bt = b.prev.shape
         flat = lambda x: x.reshape(-1, *x.shape[2:])  # (B, T, …) → (B·T, …)  # noqa: E731

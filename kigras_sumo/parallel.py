@@ -1,16 +1,19 @@
 """Process pools for embarrassingly parallel batch work (one code path for 1 or N workers),
-and a thread pool for splitting one batch's tensor work over the cores."""
+a thread pool for splitting one batch's tensor work over the cores, and a thread for
+running two independent pieces of work side by side."""
 
 from __future__ import annotations
 
 import multiprocessing as mp
 import os
+import threading
 from collections.abc import Callable
-from concurrent.futures import ProcessPoolExecutor, ThreadPoolExecutor
+from concurrent.futures import ProcessPoolExecutor, ThreadPoolExecutor, wait
 from typing import Any
 
 _SHARED: Any = None
 _THREADS: dict[int, ThreadPoolExecutor] = {}  # by size, created on first use
+_BESIDE: list[ThreadPoolExecutor] = []  # beside_map()'s one worker, created on first use
 
 
 def _install(value: Any) -> None:
@@ -100,5 +103,54 @@ def thread_map(fn: Callable, chunks: list, workers: int) -> list:
 
     try:
         return list(pool.map(run, chunks))
+    finally:
+        torch.set_num_threads(threads)
+
+
+def beside_map(fn: Callable, chunks: list, foreground: Callable[[], Any]) -> tuple[list, Any]:
+    """``([fn(c) for c in chunks], foreground())``: a worker thread maps ``fn`` over the
+    chunks while this thread runs ``foreground``, then joins in on the chunks left — each
+    thread on one torch thread. For two pieces of work that need each other only
+    afterwards, one torch's (its operations release the GIL) and the other numpy on small
+    arrays (which holds it, and gains little from a thread of its own); the shared chunks
+    keep both cores busy however the two compare. One after the other, in this thread,
+    where torch has a single thread. The worker keeps the caller's grad and inference
+    mode; torch's thread count is the caller's again afterwards. An exception of either
+    is raised once both have ended. Not re-entrant."""
+    import torch
+
+    threads = torch.get_num_threads()
+    if threads <= 1 or len(chunks) <= 1:
+        return [fn(c) for c in chunks], foreground()
+    if not _BESIDE:
+        _BESIDE.append(ThreadPoolExecutor(1, thread_name_prefix="kigras-beside"))
+    grad, inference = torch.is_grad_enabled(), torch.is_inference_mode_enabled()
+    parts: list = [None] * len(chunks)
+    taken = iter(range(len(chunks)))  # next() on a shared iterator: one chunk per call
+    lock = threading.Lock()
+
+    def drain() -> None:
+        while True:
+            with lock:
+                i = next(taken, None)
+            if i is None:
+                return
+            parts[i] = fn(chunks[i])
+
+    def run() -> None:
+        torch.set_num_threads(1)
+        with torch.inference_mode(inference), torch.set_grad_enabled(grad):
+            drain()
+
+    torch.set_num_threads(1)
+    try:
+        future = _BESIDE[0].submit(run)
+        try:
+            front = foreground()
+            drain()
+        finally:
+            wait([future])
+        future.result()
+        return parts, front
     finally:
         torch.set_num_threads(threads)

@@ -117,3 +117,21 @@ def test_a_second_draw_stays_within_the_first_look():
             state, subset_guard(cfg, VOCAB), SamplingConfig(), torch.Generator().manual_seed(seed),
             VOCAB, first)
         assert redrawn == 1 and float(yaw[new[0]]) == 0.0 and int(new[0]) != keep
+
+
+def test_a_first_look_computed_beforehand_draws_the_same():
+    # the controller computes the first look beside the model (it reads no logits)
+    from kigras_sumo.joint_guard import first_look, guarded_sample
+
+    ts, state = _pair_tokens(20.0)
+    cfg, rows = GuardConfig(), slot_rows_of(ts, np.array([0, 1]), 2)
+    logits = torch.randn(2, len(VOCAB), generator=torch.Generator().manual_seed(3))
+    look = first_look(ts, cfg, VOCAB)
+    assert look.unsafe.shape == (2, len(VOCAB)) and look.unsafe.any()
+    draws = [guarded_sample(logits, ts, cfg, VOCAB, SamplingConfig(),
+                            torch.Generator().manual_seed(7), state, rows, first=f)
+             for f in (None, look)]
+    assert torch.equal(draws[0].actions, draws[1].actions)
+    assert (draws[0].guarded, draws[0].looked) == (draws[1].guarded, draws[1].looked)
+    masked, _ = guard_logits(logits, ts, cfg, VOCAB)
+    assert torch.equal(torch.isinf(masked), look.unsafe)

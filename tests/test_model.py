@@ -3,6 +3,7 @@ import torch
 
 from kigras_sumo.kvcache import TemporalCache
 from kigras_sumo.model import KigrasModel, ModelConfig, StepBatch
+from kigras_sumo.parallel import beside_map
 
 
 def random_batch(b: int, t: int, seed: int = 0, ka: int = 5, m: int = 7, v: int = 3) -> StepBatch:
@@ -81,12 +82,16 @@ def test_chunked_inference_encoding_equals_one_pass():
     b = random_batch(7, 1)
     threads = torch.get_num_threads()
     with torch.no_grad():
-        whole = model._encode(b)
+        whole = model.fuse(b)
         for workers in (1, 2):  # in turn, and side by side on two threads
             torch.set_num_threads(workers)
             chunked = model.encode(b)
             assert torch.get_num_threads() == workers  # restored after the threads' ones
             torch.testing.assert_close(chunked, whole, atol=1e-6, rtol=1e-6)
+        chunks, join = model.encode_chunks(b, 2)  # the controller's way, beside its guard
+        assert len(chunks) == 3
+        parts, _ = beside_map(model.fuse, chunks, lambda: None)
+        torch.testing.assert_close(join(parts), whole, atol=1e-6, rtol=1e-6)
     torch.set_num_threads(threads)
 
 
@@ -105,9 +110,9 @@ def test_padding_slots_nobody_uses_are_trimmed_without_changing_the_scene_tokens
     small = padded.trimmed()
     assert small.agent_mask.shape[-1] <= 6 and small.map_mask.shape[-1] <= 8
     with torch.no_grad():
-        trimmed = model._encode(padded)
+        trimmed = model.fuse(padded)
         monkeypatch.setattr(StepBatch, "trimmed", lambda self: self)
-        full = model._encode(padded)
+        full = model.fuse(padded)
     torch.testing.assert_close(trimmed, full, atol=1e-5, rtol=1e-5)
 
 

@@ -28,9 +28,10 @@ from kigras_sumo.constants import DT_MODEL
 from kigras_sumo.data.sumo_network import SumoNetwork
 from kigras_sumo.geometry import centre_to_front, yaw_to_sumo_angle
 from kigras_sumo.guard import GuardConfig
-from kigras_sumo.joint_guard import guarded_sample, slot_rows_of
+from kigras_sumo.joint_guard import first_look, guarded_sample, slot_rows_of
 from kigras_sumo.kinematics import ctra_step
 from kigras_sumo.kvcache import TemporalCache
+from kigras_sumo.parallel import beside_map
 from kigras_sumo.rollout import token_batch
 from kigras_sumo.sampling import SamplingConfig, sample
 from kigras_sumo.sumo.guard_inputs import carriageway_fence, sumo_leaders
@@ -245,33 +246,40 @@ class KigrasController:
                               self._lane_row, self.takeover.strategic_m)
         ts = build_tokens(world, rows, self.static, read_signals(self.sim, self.net), on_route)
         slots = torch.tensor([self.driven[v].slot for v in vids])
+
+        batch = token_batch(ts, self.prev[slots])
         with torch.inference_mode():
-            h = self.model.encode(token_batch(ts, self.prev[slots]))[:, 0]
-            logits = self.cache.step(self.model, h, slots)
             if self.guard is None:
-                act = sample(logits, self.sampling, self._gen)
-            else:
-                act = self._guarded(logits, ts, vids, world, index, rows)
+                h = self.model.encode(batch)[:, 0]
+                act = sample(self.cache.step(self.model, h, slots), self.sampling, self._gen)
+            else:  # the guard's first look reads the world, not the logits: beside the model
+                chunks, join = self.model.encode_chunks(batch, torch.get_num_threads())
+                parts, (look, leaders, fence) = beside_map(
+                    self.model.fuse, chunks, lambda: self._first_look(ts, vids, world, index))
+                logits = self.cache.step(self.model, join(parts)[:, 0], slots)
+                draw = guarded_sample(logits, ts, self.guard, self.vocab, self.sampling,
+                                      self._gen, np.stack([self.driven[v].state for v in vids]),
+                                      slot_rows_of(ts, rows, len(world.valid)), leaders, fence,
+                                      look)
+                self.counters.count_guard(draw)
+                act = draw.actions
         self.prev[slots] = act
         u = self.vocab.decode(act.numpy())
         for k, v in enumerate(vids):
             self.driven[v].action = u[k]
         self.counters.decisions += len(vids)
 
-    def _guarded(self, logits, ts, vids: list[str], world, index: dict[str, int], rows):
-        """Actions (B,) drawn under the guard (:func:`~kigras_sumo.joint_guard.guarded_sample`)
-        with what it learns from SUMO beyond the tokens (:mod:`guard_inputs`): leaders along
-        the lanes and the lines to stop at, and the carriageway's edges."""
+    def _first_look(self, ts, vids: list[str], world, index: dict[str, int]):
+        """The guard's first look (:func:`~kigras_sumo.joint_guard.first_look`) with what
+        it learns from SUMO beyond the tokens (:mod:`guard_inputs`): leaders along the
+        lanes and the lines to stop at, and the carriageway's edges; returns the look,
+        the leaders and the fence."""
         steps = [self.driven[v].route_step for v in vids] if self.takeover.lane_end_s else None
         leaders = sumo_leaders(self.sim, vids, world, index, steps, self.guard.decel,
                                (self._links, self._leads_to))
         fence = (carriageway_fence(self.sim, vids, [self.driven[v].width for v in vids],
                                    self._carriage) if self.guard.lane_fence else None)
-        draw = guarded_sample(logits, ts, self.guard, self.vocab, self.sampling, self._gen,
-                              np.stack([self.driven[v].state for v in vids]),
-                              slot_rows_of(ts, rows, len(world.valid)), leaders, fence)
-        self.counters.count_guard(draw)
-        return draw.actions
+        return first_look(ts, self.guard, self.vocab, leaders, fence), leaders, fence
 
     def _move(self) -> None:
         if not self.driven:
