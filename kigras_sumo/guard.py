@@ -43,7 +43,7 @@ from kigras_sumo.actions import ActionVocab
 from kigras_sumo.constants import DT_MODEL
 from kigras_sumo.lane_fence import fence_mask
 from kigras_sumo.parallel import row_blocks, row_workers, thread_map
-from kigras_sumo.route_guard import curve_speed, off_route
+from kigras_sumo.route_guard import curve_speed, off_route, segments_in_reach
 from kigras_sumo.side_guard import box_shapes, steering_counts
 from kigras_sumo.tokens import TokenSet
 from kigras_sumo.types import SignalState
@@ -202,7 +202,7 @@ def guard_mask(ts: TokenSet, cfg: GuardConfig, vocab: ActionVocab = ActionVocab(
     targets at a time, the blocks spread over torch's threads (each target's rules see
     only its own row: the same result as one pass). The rules read the tokens, ``leaders``
     and ``fence``, never the model's logits: a caller may compute them while the model
-    runs (:func:`~kigras_sumo.parallel.beside`)."""
+    runs (:func:`~kigras_sumo.parallel.beside_map`)."""
     return torch.cat(_by_blocks(lambda r: unsafe_rows(
         ts.rows(r), cfg, vocab, take_rows(leaders, r), take_rows(fence, r),
         None if hard is None else hard[r]), len(ts.agent_mask)))
@@ -222,9 +222,14 @@ def hard_lateral(ts: TokenSet, cfg: GuardConfig, vocab: ActionVocab = ActionVoca
     (``fence`` as :func:`guard_rows`') and route keeping, the fence alone where together
     they leave nothing; None: both off. They read the target and the map only, not the
     other boxes: the second look (:mod:`kigras_sumo.joint_guard`) reuses them."""
+    # rows in order of their route segments: a block pads to its busiest row (measured on
+    # the 367-car capture of bench_cosim's city, one thread: 39 → 30 ms, the same masks)
+    order = (np.argsort(segments_in_reach(ts, cfg.route_margin_m, cfg.route_horizon_s),
+                        kind="stable") if cfg.keep_route else np.arange(len(ts.agent_mask)))
+    ts, fence = ts.rows(order), take_rows(fence, order)
     parts = _by_blocks(lambda r: _hard_rows(ts.rows(r), cfg, vocab, take_rows(fence, r)),
-                       len(ts.agent_mask))
-    return None if parts[0] is None else torch.cat(parts)
+                       len(order))
+    return None if parts[0] is None else torch.cat(parts)[np.argsort(order)]
 
 
 def _by_blocks(fn, n: int) -> list:

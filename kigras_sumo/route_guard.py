@@ -37,6 +37,31 @@ from kigras_sumo.types import MapType
 NO_MATCH = 1e3  # violation (m) of a checkpoint without any same-direction route segment
 
 
+def _in_reach(ts: TokenSet, reach: np.ndarray) -> np.ndarray:
+    """(B, M·V) bool: the on-route centre-line vectors of each target with an end within
+    ``reach`` (B,) m of it."""
+    b, m, v, _ = ts.map_vectors.shape
+    seg = ts.map_vectors.reshape(b, m * v, 4)
+    keep = (ts.vector_mask & (ts.map_on_route & (ts.map_type == MapType.LANE_CENTRE))[..., None]
+            ).reshape(b, m * v)
+    near = np.minimum(np.hypot(seg[..., 0], seg[..., 1]), np.hypot(seg[..., 2], seg[..., 3]))
+    return keep & (near <= reach[:, None])
+
+
+def _reach(ts: TokenSet, margin_m: float, horizon_s: float) -> np.ndarray:
+    """(B,) m: how far route keeping looks for route segments around each target."""
+    half_len = np.abs(ts.agent_vectors[:, 0, :, 0]).max(-1).astype(np.float64)
+    speed = np.maximum(ts.agent_velocity[:, 0, 0].astype(np.float64), 0.0)
+    return speed * horizon_s + half_len + margin_m + 5.0
+
+
+def segments_in_reach(ts: TokenSet, margin_m: float, horizon_s: float) -> np.ndarray:
+    """(B,) int, the route segments each target's route keeping computes with — its
+    cost: rows of similar counts share a block well (:func:`route_violation` pads a
+    block to its busiest row)."""
+    return _in_reach(ts, _reach(ts, margin_m, horizon_s)).sum(1)
+
+
 def route_segments(ts: TokenSet, reach: np.ndarray) -> tuple[torch.Tensor, torch.Tensor,
                                                                torch.Tensor]:
     """The on-route centre-line vectors of each target within ``reach`` (B,) m of it,
@@ -44,10 +69,7 @@ def route_segments(ts: TokenSet, reach: np.ndarray) -> tuple[torch.Tensor, torch
     are the targets' own (m)."""
     b, m, v, _ = ts.map_vectors.shape
     seg = ts.map_vectors.reshape(b, m * v, 4)
-    keep = (ts.vector_mask & (ts.map_on_route & (ts.map_type == MapType.LANE_CENTRE))[..., None]
-            ).reshape(b, m * v)
-    near = np.minimum(np.hypot(seg[..., 0], seg[..., 1]), np.hypot(seg[..., 2], seg[..., 3]))
-    keep &= near <= reach[:, None]
+    keep = _in_reach(ts, reach)
     s = max(int(keep.sum(1).max(initial=0)), 1)
     order = np.argsort(~keep, axis=1, kind="stable")[:, :s]
     seg = torch.from_numpy(np.take_along_axis(seg, order[..., None], 1).astype(np.float32))
@@ -97,8 +119,7 @@ def _violation(ts: TokenSet, yaw_rates: np.ndarray, margin_m: float, heading_deg
     ego = ts.agent_vectors[:, 0, :, :2]
     half_len = np.abs(ego[..., 0]).max(-1).astype(np.float64)
     speed = np.maximum(ts.agent_velocity[:, 0, 0].astype(np.float64), 0.0)
-    reach = speed * horizon_s + half_len + margin_m + 5.0
-    start, direction, mask = route_segments(ts, reach)
+    start, direction, mask = route_segments(ts, _reach(ts, margin_m, horizon_s))
     points, heads = arc_checkpoints(speed, half_len, yaw_rates, horizon_s)
     b, j, k, _ = points.shape
     length = direction.norm(dim=-1).clamp_min(1e-6)  # (B, S)

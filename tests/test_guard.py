@@ -271,8 +271,12 @@ def test_a_batch_guarded_on_two_threads_is_guarded_as_in_one_pass():
     assert torch.equal(split[0], whole[0]) and torch.equal(split[1], whole[1])
     assert 0 < torch.isinf(whole[0]).float().mean() < 1  # the guard had work to do
     # the hard lateral rules computed apart (as the second look reuses them): the same
-    hard = hard_lateral(ts, GuardConfig(), VOCAB)
+    hard = hard_lateral(ts, GuardConfig(), VOCAB)  # its rows in order of route segments
     assert hard is not None and bool(hard.any())
+    from kigras_sumo.route_guard import segments_in_reach
+
+    counts = segments_in_reach(ts, 1.6, 1.5)
+    assert (np.argsort(counts, kind="stable") != np.arange(n)).any()  # a real reordering
     again = guard_logits(logits, ts, GuardConfig(), VOCAB, leaders, hard=hard)
     assert torch.equal(again[0], whole[0])
 
