@@ -203,9 +203,14 @@ def guard_mask(ts: TokenSet, cfg: GuardConfig, vocab: ActionVocab = ActionVocab(
     only its own row: the same result as one pass). The rules read the tokens, ``leaders``
     and ``fence``, never the model's logits: a caller may compute them while the model
     runs (:func:`~kigras_sumo.parallel.beside_map`)."""
+    # rows in order of their boxes: a block pads to its busiest row (measured on the
+    # 367-car capture of bench_cosim's city, one thread: 66 → 56 ms, the same masks)
+    order = np.argsort(ts.agent_mask.sum(1), kind="stable")
+    ts, leaders, fence = ts.rows(order), take_rows(leaders, order), take_rows(fence, order)
+    hard = None if hard is None else hard[order]
     return torch.cat(_by_blocks(lambda r: unsafe_rows(
         ts.rows(r), cfg, vocab, take_rows(leaders, r), take_rows(fence, r),
-        None if hard is None else hard[r]), len(ts.agent_mask)))
+        None if hard is None else hard[r]), len(order)))[np.argsort(order)]
 
 
 def apply_mask(logits: torch.Tensor, unsafe: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
