@@ -252,3 +252,45 @@ def test_the_vehicles_present_at_attach_are_selected_in_sumos_order():
         sim.simulationStep()
         order = [v for v in sim.vehicle.getIDList() if v in ctl.history]
         assert 0 < len(order) < 12 and list(ctl.history) == order
+
+
+def test_the_guards_first_look_beside_the_model_draws_what_it_draws_after_it(
+        sim, monkeypatch):
+    # the controller computes the guard's first look while the model's fusion runs
+    # (parallel.beside_map); computed after it, on all threads, every action is the same
+    import kigras_sumo.sumo.controller as controller
+    from kigras_sumo.guard import GuardConfig
+    from kigras_sumo.parallel import beside_map, thread_map
+
+    shared = []
+
+    def counted(fn, chunks, front):
+        shared.append(len(chunks))
+        return beside_map(fn, chunks, front)
+
+    def run():
+        _start(sim)
+        model = _model()
+        model.INFERENCE_CHUNK = 1  # several chunks already with a few cars
+        ctl = attach(sim, model, guard=GuardConfig(), fraction=1.0)
+        states = []
+        for _ in range(200):
+            sim.simulationStep()
+            states += [(v, *c.state.tolist()) for v, c in sorted(ctl.driven.items())]
+        sim.close()
+        return ctl, states
+
+    threads = torch.get_num_threads()
+    torch.set_num_threads(2)
+    try:
+        monkeypatch.setattr(controller, "beside_map", counted)
+        beside, with_beside = run()
+        monkeypatch.setattr(controller, "beside_map", lambda fn, chunks, front: (
+            thread_map(fn, chunks, torch.get_num_threads()), front()))
+        after, with_after = run()
+    finally:
+        torch.set_num_threads(threads)
+    assert max(shared) > 1  # the fusion's chunks were shared by both threads
+    assert beside.counters.decisions > 50 and beside.counters.errors == 0
+    assert beside.counters.decisions == after.counters.decisions
+    assert with_beside == with_after
