@@ -71,12 +71,15 @@ def paired(sim, ctl, steps: int) -> dict:
     return times
 
 
-def summarise(times: dict) -> dict:
+def summarise(times: dict, skip: int = 1) -> dict:
+    """Medians of each mode's times (ms) and of the pairs' ratios, the first ``skip``
+    rounds of each mode left out (the worker thread and the caches start cold)."""
     out = {}
     for part in ("decide", "round"):
-        a, b = (times[m][part] for m in MODES)
+        a, b = (times[m][part][skip:] for m in MODES)
         n = min(len(a), len(b))
-        out[part] = {**{f"{m}_ms_median": 1e3 * float(np.median(times[m][part])) for m in MODES},
+        out[part] = {**{f"{m}_ms_median": 1e3 * float(np.median(t))
+                        for m, t in zip(MODES, (a, b), strict=True)},
                      "beside_over_sequential": float(np.median(np.divide(b[:n], a[:n]))),
                      "pairs": n}
     return out
