@@ -29,7 +29,6 @@ from kigras_sumo.actions import ActionVocab
 from kigras_sumo.guard import (
     GuardConfig,
     apply_mask,
-    guard_logits,
     guard_mask,
     hard_lateral,
     take_rows,
@@ -125,12 +124,15 @@ def subset_guard(cfg: GuardConfig, vocab: ActionVocab,
                  fence: tuple[np.ndarray, ...] | None = None,
                  hard: torch.Tensor | None = None
                  ) -> Callable[[np.ndarray, TokenSet, torch.Tensor], torch.Tensor]:
-    """:func:`second_look`'s ``guard``: :func:`~kigras_sumo.guard.guard_logits` of some
-    rows, with those rows of the batch's ``leaders``, ``fence`` (None: none) and ``hard``
+    """:func:`second_look`'s ``guard``: the logits of some rows with what
+    :func:`~kigras_sumo.guard.guard_mask` removes set to −inf (``guard_logits``' without
+    the mass removed, which the second look does not count), with those rows of the
+    batch's ``leaders``, ``fence`` (None: none) and ``hard``
     (:func:`~kigras_sumo.guard.hard_lateral`, None: computed again)."""
-    return lambda rows, ts_rows, logits_rows: guard_logits(
-        logits_rows, ts_rows, cfg, vocab, take_rows(leaders, rows), take_rows(fence, rows),
-        None if hard is None else hard[torch.as_tensor(rows)])[0]
+    return lambda rows, ts_rows, logits_rows: logits_rows.masked_fill(guard_mask(
+        ts_rows, cfg, vocab, take_rows(leaders, rows), take_rows(fence, rows),
+        None if hard is None else hard[torch.as_tensor(rows)]).to(logits_rows.device),
+        float("-inf"))
 
 
 @dataclass(frozen=True)
