@@ -2,7 +2,7 @@
 
     python tools/bench_cosim.py [--grid 10] [--driven 0,100,500,1000] [--window 30]
                                 [--warmup 400] [--model PATH] [--guard] [--sublane M]
-                                [--junctions kigras|sumo] [--out F]
+                                [--junctions kigras|sumo] [--repeat N] [--out F]
 
 Builds (once, cached under ``out/bench_city``) a ``netgenerate`` grid of N × N signalised
 junctions (200 m blocks, 2 lanes per direction, 50 km/h) and ``randomTrips`` demand that
@@ -12,6 +12,8 @@ controller is attached (``fraction=1``, ``capacity=N``: at most N driven at once
 first 5 s of takeover are not timed) and ``--window`` simulated seconds are timed. The
 same window in plain SUMO (no controller) and with the controller attached but driving
 nobody are timed in the same run: the ratios are what to compare across machines.
+``--repeat N`` runs N such sittings one after the other and adds their medians: on a
+shared machine the speed drifts by up to 2× within minutes.
 ``--junctions kigras`` (the default here) keeps N cars driven all the time; with ``sumo``
 (``run``'s default) those near a junction are SUMO's, and ``driven_mean`` says how many
 the model drove on average.
@@ -118,6 +120,9 @@ def main(argv: list[str] | None = None) -> int:
                    help="SUMO's lateral resolution (default: whole lanes), plain SUMO too")
     p.add_argument("--junctions", choices=("kigras", "sumo"), default="kigras",
                    help="who drives junction crossings (run's default: sumo)")
+    p.add_argument("--repeat", type=int, default=1,
+                   help="sittings of plain SUMO and every count, one after the other (the "
+                        "machine's speed drifts: the JSON adds each and their medians)")
     p.add_argument("--out", type=Path)
     args = p.parse_args(argv)
     from kigras_sumo.guard import GuardConfig
@@ -128,18 +133,31 @@ def main(argv: list[str] | None = None) -> int:
 
     cfg = make_city(ROOT / "out" / "bench_city" / f"grid{args.grid}", args.grid, args.period)
     net, model = read_network(cfg.parent / "city.net.xml"), load_model(args.model)
+    counts = [int(x) for x in args.driven.split(",")]
+    repeats = [sitting(cfg, net, model, counts, args, guard) for _ in range(args.repeat)]
+    out = {"benchmark": "cosim", "machine": machine(), "grid": args.grid,
+           "lanes": len(net.roadmap.lane_ids), "window_s": args.window, "warmup_s": args.warmup,
+           "guard": args.guard, "sublane_m": args.sublane, "junctions": args.junctions,
+           **repeats[0]}
+    if args.repeat > 1:
+        out["repeats"] = repeats
+        out["median"] = {str(n): {k: float(np.median([r["driven"][str(n)][k] for r in repeats]))
+                                  for k in ("real_time_factor", "wall_vs_plain_sumo")}
+                         for n in counts}
+    emit(out, args.out)
+    return 0
+
+
+def sitting(cfg: Path, net, model, counts: list[int], args, guard) -> dict:
+    """Plain SUMO, then each count of driven vehicles, one after the other."""
     plain = run_once(cfg, net, model, None, args.warmup, args.window, sublane=args.sublane)
     runs = {}
-    for n in (int(x) for x in args.driven.split(",")):
+    for n in counts:
         runs[str(n)] = r = run_once(cfg, net, model, n, args.warmup, args.window, guard,
                                     args.sublane, args.junctions)
         r["wall_vs_plain_sumo"] = r["wall_s"] / plain["wall_s"]
         print(f"driven {n}: {r}", file=sys.stderr)
-    emit({"benchmark": "cosim", "machine": machine(), "grid": args.grid,
-          "lanes": len(net.roadmap.lane_ids), "window_s": args.window, "warmup_s": args.warmup,
-          "guard": args.guard, "sublane_m": args.sublane, "junctions": args.junctions,
-          "plain_sumo": plain, "driven": runs}, args.out)
-    return 0
+    return {"plain_sumo": plain, "driven": runs}
 
 
 if __name__ == "__main__":
