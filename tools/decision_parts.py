@@ -4,10 +4,11 @@
                                    [--out F]
 
 The same world and the same parts as ``bench_decisions.py`` (token building, the batch
-tensors, the encoder, the cached temporal step, sampling — or the guard and its sampling
-with ``--guard``), each timed alone; the median over the calls after two warm-ups. Where
-the two-thread speed-up of the whole falls short of the GEMM's, the parts say which one
-stays serial.
+tensors, the encoder, the cached temporal step, sampling — or with ``--guard`` the guard's
+first look (the masks that read the world, not the logits: the controller runs them
+beside the encoder) and the draw with its second look), each timed alone; the median
+over the calls after two warm-ups. Where the two-thread speed-up of the whole falls
+short of the GEMM's, the parts say which one stays serial.
 """
 
 from __future__ import annotations
@@ -26,7 +27,7 @@ from bench_kinematics import emit, machine  # noqa: E402
 
 from kigras_sumo.actions import ActionVocab  # noqa: E402
 from kigras_sumo.guard import GuardConfig  # noqa: E402
-from kigras_sumo.joint_guard import guarded_sample, slot_rows_of  # noqa: E402
+from kigras_sumo.joint_guard import first_look, guarded_sample, slot_rows_of  # noqa: E402
 from kigras_sumo.load import load_model  # noqa: E402
 from kigras_sumo.rollout import token_batch  # noqa: E402
 from kigras_sumo.sampling import SamplingConfig, sample  # noqa: E402
@@ -56,8 +57,10 @@ def parts(model, cache, call: tuple, calls: int) -> dict[str, float]:
         if guard is None:
             timed("sample", sample, logits, SamplingConfig(), gen)
         else:
-            timed("guard_and_sample", guarded_sample, logits, ts, guard, ActionVocab(),
-                  SamplingConfig(), gen, state, slot_rows_of(ts, targets, len(world.valid)))
+            look = timed("first_look", first_look, ts, guard, ActionVocab())
+            timed("draw_and_second_look", guarded_sample, logits, ts, guard, ActionVocab(),
+                  SamplingConfig(), gen, state, slot_rows_of(ts, targets, len(world.valid)),
+                  None, None, look)
     return {k: float(np.median(v[2:])) for k, v in times.items()}
 
 
