@@ -129,12 +129,9 @@ def guard_mask(ts: TokenSet, cfg: GuardConfig, vocab: ActionVocab = ActionVocab(
     runs (:func:`~kigras_sumo.parallel.beside_map`)."""
     # rows in order of their boxes: a block pads to its busiest row (measured on the
     # 367-car capture of bench_cosim's city, one thread: 66 → 56 ms, the same masks)
-    order = np.argsort(ts.agent_mask.sum(1), kind="stable")
-    ts, leaders, fence = ts.rows(order), take_rows(leaders, order), take_rows(fence, order)
-    hard = None if hard is None else hard[order]
-    return torch.cat(_by_blocks(lambda r: unsafe_rows(
+    return _in_blocks(lambda r: unsafe_rows(
         ts.rows(r), cfg, vocab, take_rows(leaders, r), take_rows(fence, r),
-        None if hard is None else hard[r]), len(order)))[np.argsort(order)]
+        None if hard is None else hard[r]), np.argsort(ts.agent_mask.sum(1), kind="stable"))
 
 
 def apply_mask(logits: torch.Tensor, unsafe: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
@@ -155,18 +152,18 @@ def hard_lateral(ts: TokenSet, cfg: GuardConfig, vocab: ActionVocab = ActionVoca
     # the 367-car capture of bench_cosim's city, one thread: 39 → 30 ms, the same masks)
     order = (np.argsort(segments_in_reach(ts, cfg.route_margin_m, cfg.route_horizon_s),
                         kind="stable") if cfg.keep_route else np.arange(len(ts.agent_mask)))
-    ts, fence = ts.rows(order), take_rows(fence, order)
-    parts = _by_blocks(lambda r: _hard_rows(ts.rows(r), cfg, vocab, take_rows(fence, r)),
-                       len(order))
+    return _in_blocks(lambda r: _hard_rows(ts.rows(r), cfg, vocab, take_rows(fence, r)), order)
+
+
+def _in_blocks(fn, order: np.ndarray) -> torch.Tensor | None:
+    """``fn(rows)`` (a tensor of those rows, or None: rules off) of the batch's rows taken
+    in ``order`` (B,) int, BLOCK_ROWS at a time and spread over torch's threads
+    (:func:`~kigras_sumo.parallel.thread_map`; one call where the batch is small), put
+    back in batch order."""
+    n = len(order)
+    blocks = [order] if n <= BLOCK_ROWS else [order[r] for r in row_blocks(n, BLOCK_ROWS)]
+    parts = thread_map(fn, blocks, row_workers(n, SPLIT_ROWS))
     return None if parts[0] is None else torch.cat(parts)[np.argsort(order)]
-
-
-def _by_blocks(fn, n: int) -> list:
-    """``fn(rows)`` of BLOCK_ROWS-row slices of ``n`` rows, spread over torch's threads
-    (:func:`~kigras_sumo.parallel.thread_map`); one call of all rows where n is small."""
-    if n <= BLOCK_ROWS:
-        return [fn(slice(0, n))]
-    return thread_map(fn, row_blocks(n, BLOCK_ROWS), row_workers(n, SPLIT_ROWS))
 
 
 def take_rows(arrays: tuple[np.ndarray, ...] | None, rows) -> tuple[np.ndarray, ...] | None:
