@@ -112,16 +112,16 @@ def guard_logits(logits: torch.Tensor, ts: TokenSet, cfg: GuardConfig,
                  vocab: ActionVocab = ActionVocab(),
                  leaders: tuple[np.ndarray, np.ndarray] | None = None,
                  fence: tuple[np.ndarray, ...] | None = None,
-                 hard: torch.Tensor | None = None) -> tuple[torch.Tensor, torch.Tensor]:
+                 own: OwnRules | None = None) -> tuple[torch.Tensor, torch.Tensor]:
     """:func:`guard_rows` (see there) of a batch: :func:`apply_mask` of
     :func:`guard_mask`."""
-    return apply_mask(logits, guard_mask(ts, cfg, vocab, leaders, fence, hard))
+    return apply_mask(logits, guard_mask(ts, cfg, vocab, leaders, fence, own))
 
 
 def guard_mask(ts: TokenSet, cfg: GuardConfig, vocab: ActionVocab = ActionVocab(),
                leaders: tuple[np.ndarray, np.ndarray] | None = None,
                fence: tuple[np.ndarray, ...] | None = None,
-               hard: torch.Tensor | None = None) -> torch.Tensor:
+               own: OwnRules | None = None) -> torch.Tensor:
     """(B, A) bool on the CPU, the actions the guard removes (:func:`unsafe_rows`), BLOCK_ROWS
     targets at a time, the blocks spread over torch's threads (each target's rules see
     only its own row: the same result as one pass). The rules read the tokens, ``leaders``
@@ -131,7 +131,7 @@ def guard_mask(ts: TokenSet, cfg: GuardConfig, vocab: ActionVocab = ActionVocab(
     # 367-car capture of bench_cosim's city, one thread: 66 → 56 ms, the same masks)
     return _in_blocks(lambda r: unsafe_rows(
         ts.rows(r), cfg, vocab, take_rows(leaders, r), take_rows(fence, r),
-        None if hard is None else hard[r]), np.argsort(ts.agent_mask.sum(1), kind="stable"))
+        None if own is None else own.rows(r)), np.argsort(ts.agent_mask.sum(1), kind="stable"))
 
 
 def apply_mask(logits: torch.Tensor, unsafe: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
@@ -155,6 +155,32 @@ def hard_lateral(ts: TokenSet, cfg: GuardConfig, vocab: ActionVocab = ActionVoca
     return _in_blocks(lambda r: _hard_rows(ts.rows(r), cfg, vocab, take_rows(fence, r)), order)
 
 
+@dataclass(frozen=True)
+class OwnRules:
+    """What the rules read from the target and the map alone, not from the other boxes —
+    the same in both looks (the second changes the others' velocities only)."""
+
+    hard: torch.Tensor | None  # (B, J) bool, the hard lateral rules' yaw rates (hard_lateral)
+    curve: np.ndarray | None  # (B,) m/s, the speed before the route's bends (None: off)
+
+    def rows(self, rows) -> OwnRules:
+        """Those ``rows`` (ints or slice) of each."""
+        return OwnRules(None if self.hard is None else self.hard[rows],
+                        None if self.curve is None else self.curve[rows])
+
+
+def own_rules(ts: TokenSet, cfg: GuardConfig, vocab: ActionVocab = ActionVocab(),
+              fence: tuple[np.ndarray, ...] | None = None) -> OwnRules:
+    """:class:`OwnRules` of the batch: :func:`hard_lateral` and the curve speed."""
+    return OwnRules(hard_lateral(ts, cfg, vocab, fence), _curve(ts, cfg))
+
+
+def _curve(ts: TokenSet, cfg: GuardConfig) -> np.ndarray | None:
+    """(B,) m/s, :func:`~kigras_sumo.route_guard.curve_speed` (None: route keeping off)."""
+    return (curve_speed(ts, cfg.curve_lateral_accel, cfg.curve_decel) if cfg.keep_route
+            else None)
+
+
 def _in_blocks(fn, order: np.ndarray) -> torch.Tensor | None:
     """``fn(rows)`` (a tensor of those rows, or None: rules off) of the batch's rows taken
     in ``order`` (B,) int, BLOCK_ROWS at a time and spread over torch's threads
@@ -176,17 +202,17 @@ def guard_rows(logits: torch.Tensor, ts: TokenSet, cfg: GuardConfig,
                vocab: ActionVocab = ActionVocab(),
                leaders: tuple[np.ndarray, np.ndarray] | None = None,
                fence: tuple[np.ndarray, ...] | None = None,
-               hard: torch.Tensor | None = None) -> tuple[torch.Tensor, torch.Tensor]:
+               own: OwnRules | None = None) -> tuple[torch.Tensor, torch.Tensor]:
     """Logits (B, A) with the unsafe actions (:func:`unsafe_rows`) set to −inf, and the
     probability mass (B,) the model had put on them (0 where the guard left the choice
     alone), all rows in one pass."""
-    return apply_mask(logits, unsafe_rows(ts, cfg, vocab, leaders, fence, hard))
+    return apply_mask(logits, unsafe_rows(ts, cfg, vocab, leaders, fence, own))
 
 
 def unsafe_rows(ts: TokenSet, cfg: GuardConfig, vocab: ActionVocab = ActionVocab(),
                 leaders: tuple[np.ndarray, np.ndarray] | None = None,
                 fence: tuple[np.ndarray, ...] | None = None,
-                hard: torch.Tensor | None = None) -> torch.Tensor:
+                own: OwnRules | None = None) -> torch.Tensor:
     """(B, A) bool, the actions the guard removes — never all of a row's.
 
     ``leaders``: more (gap (B,) m, speed (B,) m/s) leaders known by other means — in SUMO,
@@ -196,13 +222,14 @@ def unsafe_rows(ts: TokenSet, cfg: GuardConfig, vocab: ActionVocab = ActionVocab
     carriageway is known
     (:mod:`kigras_sumo.lane_fence`; inf room: none) — it wins over route keeping when
     together they would leave nothing; steering clear chooses among what those two
-    leave (:func:`_lateral`). ``hard``: :func:`hard_lateral` of these rows if computed."""
+    leave (:func:`_lateral`). ``own``: :func:`own_rules` of these rows if computed."""
     v = ts.agent_velocity[:, 0, 0].astype(np.float64)
     shapes = box_shapes(ts)  # every rule's view of the boxes, computed once
-    unsafe = _longitudinal(ts, v, cfg, vocab, leaders, shapes)
+    if own is None:
+        own = OwnRules(_hard_rows(ts, cfg, vocab, fence), _curve(ts, cfg))
+    unsafe = _longitudinal(ts, v, cfg, vocab, leaders, shapes, own.curve)
     unsafe |= _turning_on_the_spot(v, cfg, vocab)
-    lateral = _lateral(ts, cfg, vocab, shapes,
-                       _hard_rows(ts, cfg, vocab, fence) if hard is None else hard)
+    lateral = _lateral(ts, cfg, vocab, shapes, own.hard)
     if lateral is not None:
         unsafe |= lateral.repeat(1, vocab.num_accel)
     # rules that leave nothing (steering back needs a turn the speed does not allow):
@@ -235,16 +262,15 @@ def red_ahead(ts: TokenSet, reach_m: float = 30.0) -> np.ndarray:
 
 def _longitudinal(ts: TokenSet, v: np.ndarray, cfg: GuardConfig, vocab: ActionVocab,
                   leaders: tuple[np.ndarray, np.ndarray] | None,
-                  shapes: tuple[np.ndarray, ...]) -> torch.Tensor:
-    """(B, A) bool: accelerations above the safe speed (leaders, bends), and — standing
-    where it could go — the ones that keep it standing."""
+                  shapes: tuple[np.ndarray, ...], curve: np.ndarray | None) -> torch.Tensor:
+    """(B, A) bool: accelerations above the safe speed (leaders, bends: ``curve`` (B,)
+    m/s, :func:`_curve`), and — standing where it could go — the ones that keep it
+    standing."""
     gap, v_lead = leader_ahead(ts, cfg.corridor_m, cfg, shapes)
     clear = safe_speed(gap, v_lead, cfg)  # behind what stands or drives ahead
     if leaders is not None:
         clear = np.minimum(clear, safe_speed(*leaders, cfg))
-    v_safe = clear
-    if cfg.keep_route:  # … and before the bends of the route
-        v_safe = np.minimum(v_safe, curve_speed(ts, cfg.curve_lateral_accel, cfg.curve_decel))
+    v_safe = clear if curve is None else np.minimum(clear, curve)  # … and before bends
     a_max = (v_safe - v) / DT_MODEL  # (B,) m/s², inf = free road
     accel = torch.as_tensor(vocab.accel_values).repeat_interleave(vocab.num_yaw_rate)  # (A,)
     unsafe = accel[None] > torch.as_tensor(a_max)[:, None]

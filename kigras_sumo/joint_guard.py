@@ -28,9 +28,10 @@ import torch
 from kigras_sumo.actions import ActionVocab
 from kigras_sumo.guard import (
     GuardConfig,
+    OwnRules,
     apply_mask,
     guard_mask,
-    hard_lateral,
+    own_rules,
     take_rows,
 )
 from kigras_sumo.kinematics import ctra_step
@@ -122,17 +123,16 @@ def both_looks(first: torch.Tensor, second: torch.Tensor) -> torch.Tensor:
 def subset_guard(cfg: GuardConfig, vocab: ActionVocab,
                  leaders: tuple[np.ndarray, ...] | None = None,
                  fence: tuple[np.ndarray, ...] | None = None,
-                 hard: torch.Tensor | None = None
+                 own: OwnRules | None = None
                  ) -> Callable[[np.ndarray, TokenSet, torch.Tensor], torch.Tensor]:
     """:func:`second_look`'s ``guard``: the logits of some rows with what
     :func:`~kigras_sumo.guard.guard_mask` removes set to −inf (``guard_logits``' without
     the mass removed, which the second look does not count), with those rows of the
-    batch's ``leaders``, ``fence`` (None: none) and ``hard``
-    (:func:`~kigras_sumo.guard.hard_lateral`, None: computed again)."""
+    batch's ``leaders``, ``fence`` (None: none) and ``own``
+    (:func:`~kigras_sumo.guard.own_rules`, None: computed again)."""
     return lambda rows, ts_rows, logits_rows: logits_rows.masked_fill(guard_mask(
         ts_rows, cfg, vocab, take_rows(leaders, rows), take_rows(fence, rows),
-        None if hard is None else hard[torch.as_tensor(rows)]).to(logits_rows.device),
-        float("-inf"))
+        None if own is None else own.rows(rows)).to(logits_rows.device), float("-inf"))
 
 
 @dataclass(frozen=True)
@@ -140,7 +140,7 @@ class FirstLook:
     """What the guard removes before it sees the model's logits (:func:`first_look`)."""
 
     unsafe: torch.Tensor  # (B, A) bool, the actions removed (guard_mask)
-    hard: torch.Tensor | None  # (B, J) bool, the hard lateral rules' yaw rates (both looks')
+    own: OwnRules  # what the rules read from the targets and the map alone (both looks')
 
 
 def first_look(ts: TokenSet, cfg: GuardConfig, vocab: ActionVocab,
@@ -149,8 +149,8 @@ def first_look(ts: TokenSet, cfg: GuardConfig, vocab: ActionVocab,
     """The first look's masks of the B targets of ``ts`` with ``leaders`` and ``fence``
     (:func:`~kigras_sumo.guard.guard_mask`): they read the world, not the logits, so a
     caller may compute them while the model runs."""
-    hard = hard_lateral(ts, cfg, vocab, fence) if cfg.second_look else None
-    return FirstLook(guard_mask(ts, cfg, vocab, leaders, fence, hard), hard)
+    own = own_rules(ts, cfg, vocab, fence)
+    return FirstLook(guard_mask(ts, cfg, vocab, leaders, fence, own), own)
 
 
 @dataclass(frozen=True)
@@ -179,6 +179,6 @@ def guarded_sample(logits: torch.Tensor, ts: TokenSet, cfg: GuardConfig, vocab: 
     act, looked, redrawn = sample(masked, sampling, generator), 0, 0
     if cfg.second_look:
         act, looked, redrawn = second_look(logits, act, ts, slot_rows, state,
-                                           subset_guard(cfg, vocab, leaders, fence, first.hard),
+                                           subset_guard(cfg, vocab, leaders, fence, first.own),
                                            sampling, generator, vocab, masked)
     return GuardedDraw(act, int((removed >= 0.01).sum()), looked, redrawn)

@@ -169,14 +169,30 @@ def curve_speed(ts: TokenSet, lateral_accel: float, decel: float) -> np.ndarray:
     √(lateral_accel / κ) is carried back over the distance d to it: √(v_c² + 2·decel·d).
     Without it a car meeting a 6 m right turn at 11 m/s needs a yaw rate beyond the 1.5
     rad/s the vocabulary has, and leaves its lane however the yaw rate is chosen."""
-    vec = ts.map_vectors.astype(np.float64)  # (B, M, V, 4)
+    # only the on-route centre-line pieces can hold a bend (a fifth of the pieces on the
+    # capture of bench_cosim's city): each piece's limit from its own vectors, the same
+    # values as over all pieces (measured there, 500 cars, one thread: 32 → ~8 ms)
+    pieces = (ts.map_on_route & (ts.map_type == MapType.LANE_CENTRE)
+              & ts.vector_mask.any(-1))  # (B, M)
+    half_len = np.abs(ts.agent_vectors[:, 0, :, 0]).max(-1).astype(np.float64)
+    limit = np.full(pieces.shape, np.inf)
+    limit[pieces] = _bend_limits(ts.map_vectors[pieces].astype(np.float64),
+                                 ts.vector_mask[pieces], half_len[np.nonzero(pieces)[0]],
+                                 lateral_accel, decel)
+    return limit.min(-1, initial=np.inf)
+
+
+def _bend_limits(vec: np.ndarray, valid: np.ndarray, half_len: np.ndarray,
+                 lateral_accel: float, decel: float) -> np.ndarray:
+    """:func:`curve_speed` of P on-route centre-line pieces, (P,) m/s: ``vec`` (P, V, 4)
+    their vectors in the target's frame, ``valid`` (P, V) bool (a prefix), ``half_len``
+    (P,) the target's half length, m."""
     dx, dy = vec[..., 2] - vec[..., 0], vec[..., 3] - vec[..., 1]
     theta, length = np.arctan2(dy, dx), np.hypot(dx, dy)
-    valid = ts.vector_mask & (ts.map_on_route & (ts.map_type == MapType.LANE_CENTRE))[..., None]
-    n = valid.sum(-1, keepdims=True)  # (B, M, 1) valid vectors (a prefix) per piece
+    n = valid.sum(-1, keepdims=True)  # (P, 1) valid vectors per piece
     k = np.clip(n - 1, 1, BEND_WINDOW)
-    i = np.arange(vec.shape[2] - 1)[None, None]  # window starts
-    j = np.minimum(i + k, vec.shape[2] - 1)
+    i = np.arange(vec.shape[1] - 1)[None]  # window starts
+    j = np.minimum(i + k, vec.shape[1] - 1)
     pair = (i + k < n) & valid[..., :-1]
     bend = np.abs(np.remainder(np.take_along_axis(theta, j, -1) - theta[..., :-1] + np.pi,
                                2 * np.pi) - np.pi)
@@ -186,8 +202,7 @@ def curve_speed(ts: TokenSet, lateral_accel: float, decel: float) -> np.ndarray:
     kappa = bend / np.maximum(span, 1e-3)
     jx, jy = vec[..., :-1, 2], vec[..., :-1, 3]  # where the window starts to turn
     ahead = pair & (jx > 0.0) & (np.cos(theta[..., :-1]) > 0.0) & (kappa > 1e-4)
-    half_len = np.abs(ts.agent_vectors[:, 0, :, 0]).max(-1).astype(np.float64)
-    dist = np.maximum(np.hypot(jx, jy) - half_len[:, None, None], 0.0)
+    dist = np.maximum(np.hypot(jx, jy) - half_len[:, None], 0.0)
     with np.errstate(divide="ignore"):
         limit = np.sqrt(lateral_accel / np.where(ahead, kappa, 0.0) + 2.0 * decel * dist)
-    return np.where(ahead, limit, np.inf).reshape(len(vec), -1).min(-1, initial=np.inf)
+    return np.where(ahead, limit, np.inf).min(-1, initial=np.inf)

@@ -254,7 +254,7 @@ def _crowd(n: int, rng: np.random.Generator, yaw_sd: float):
 
 
 def test_a_batch_guarded_on_two_threads_is_guarded_as_in_one_pass():
-    from kigras_sumo.guard import SPLIT_ROWS, guard_rows, hard_lateral
+    from kigras_sumo.guard import SPLIT_ROWS, guard_rows, hard_lateral, own_rules
 
     rng = np.random.default_rng(0)
     n = 2 * SPLIT_ROWS + 7
@@ -277,7 +277,8 @@ def test_a_batch_guarded_on_two_threads_is_guarded_as_in_one_pass():
 
     counts = segments_in_reach(ts, 1.6, 1.5)
     assert (np.argsort(counts, kind="stable") != np.arange(n)).any()  # a real reordering
-    again = guard_logits(logits, ts, GuardConfig(), VOCAB, leaders, hard=hard)
+    own = own_rules(ts, GuardConfig(), VOCAB)
+    again = guard_logits(logits, ts, GuardConfig(), VOCAB, leaders, own=own)
     assert torch.equal(again[0], whole[0])
 
 
