@@ -239,6 +239,30 @@ def unsafe_rows(ts: TokenSet, cfg: GuardConfig, vocab: ActionVocab = ActionVocab
     return unsafe
 
 
+def surely_kept(ts: TokenSet, cfg: GuardConfig, vocab: ActionVocab, act: torch.Tensor,
+                own: OwnRules, leaders: tuple[np.ndarray, np.ndarray] | None = None
+                ) -> torch.Tensor:
+    """(B,) bool: where :func:`unsafe_rows` (with ``leaders`` and ``own``) surely leaves
+    the action ``act`` (B,) open — its acceleration within the longitudinal rules, no
+    turning on the spot, its yaw rate outside ``own.hard`` and without a steering conflict
+    (counts are ≥ 0: a yaw rate with none is among the fewest). Computed at that yaw rate
+    (and straight on) alone; where False, only the whole mask can tell (measured on 500
+    city cars: the second look's whole masks for 279 targets 51 ms, one thread)."""
+    v = ts.agent_velocity[:, 0, 0].astype(np.float64)
+    shapes = box_shapes(ts)
+    rows = torch.arange(len(act))
+    ok = ~_longitudinal(ts, v, cfg, vocab, leaders, shapes, own.curve)[rows, act]
+    ok &= ~_turning_on_the_spot(v, cfg, vocab)[rows, act]
+    j = act % vocab.num_yaw_rate  # action id = accel index · num_yaw_rate + yaw-rate index
+    if own.hard is not None:
+        ok &= ~own.hard[rows, j]
+    if cfg.steer_clear:
+        w = vocab.yaw_rate_values
+        pair = np.stack([w[j.numpy()], np.full(len(j), w[np.abs(w).argmin()])], 1)  # (B, 2)
+        ok &= steering_counts(ts, pair, cfg.steer_margin_m, shapes, straight=1)[:, 0] == 0
+    return ok
+
+
 def _hard_rows(ts: TokenSet, cfg: GuardConfig, vocab: ActionVocab,
                fence: tuple[np.ndarray, ...] | None) -> torch.Tensor | None:
     """:func:`hard_lateral` of one block of rows."""

@@ -32,6 +32,7 @@ from kigras_sumo.guard import (
     apply_mask,
     guard_mask,
     own_rules,
+    surely_kept,
     take_rows,
 )
 from kigras_sumo.kinematics import ctra_step
@@ -83,29 +84,35 @@ def second_look(logits: torch.Tensor, act: torch.Tensor, ts: TokenSet, slot_rows
                 state: np.ndarray, guard: Callable[[np.ndarray, TokenSet, torch.Tensor],
                                                    torch.Tensor],
                 sampling: SamplingConfig, generator: torch.Generator | None = None,
-                vocab: ActionVocab = ActionVocab(), first: torch.Tensor | None = None
+                vocab: ActionVocab = ActionVocab(), first: torch.Tensor | None = None,
+                keeps: Callable[[np.ndarray, TokenSet, torch.Tensor], torch.Tensor] | None = None
                 ) -> tuple[torch.Tensor, int, int]:
     """The actions (B,) after the second look (module docstring), how many targets it
     looked at and how many drew again. ``logits`` (B, A): the model's, unguarded;
     ``act`` (B,): drawn from ``first`` (B, A), the first look's guarded logits (None:
     ``logits``); ``state`` (B, 4) the targets now; ``guard(rows, ts_rows, logits_rows)`` →
-    those rows' guarded logits (the caller's guard with its own inputs for those rows).
+    those rows' guarded logits (the caller's guard with its own inputs for those rows);
+    ``keeps(rows, ts_rows, act_rows)`` → (n,) bool, where that guard surely leaves the
+    action open (None: nowhere) — those rows skip it.
     A target drawing again draws from what both looks leave (:func:`both_looks`)."""
     plan = planned_velocity(state, vocab.decode(act.numpy()))
     planned, differs = with_plans(ts, slot_rows, plan, state[:, 2])
-    rows = np.nonzero(differs)[0]
+    looked = np.nonzero(differs)[0]
+    rows = looked
+    if len(rows) and keeps is not None:
+        rows = rows[~keeps(rows, planned.rows(rows), act[torch.as_tensor(rows)]).numpy()]
     if not len(rows):
-        return act, 0, 0
+        return act, len(looked), 0
     taken = torch.as_tensor(rows)
     masked = guard(rows, planned.rows(rows), logits[taken])
     removed = torch.isinf(masked.gather(1, act[taken][:, None]))[:, 0]
     if not bool(removed.any()):
-        return act, len(rows), 0
+        return act, len(looked), 0
     again = taken[removed]
     masked = masked[removed] if first is None else both_looks(first[again], masked[removed])
     act = act.clone()
     act[again] = sample(masked, sampling, generator)
-    return act, len(rows), int(removed.sum())
+    return act, len(looked), int(removed.sum())
 
 
 def both_looks(first: torch.Tensor, second: torch.Tensor) -> torch.Tensor:
@@ -133,6 +140,15 @@ def subset_guard(cfg: GuardConfig, vocab: ActionVocab,
     return lambda rows, ts_rows, logits_rows: logits_rows.masked_fill(guard_mask(
         ts_rows, cfg, vocab, take_rows(leaders, rows), take_rows(fence, rows),
         None if own is None else own.rows(rows)).to(logits_rows.device), float("-inf"))
+
+
+def subset_keeps(cfg: GuardConfig, vocab: ActionVocab,
+                 leaders: tuple[np.ndarray, ...] | None, own: OwnRules
+                 ) -> Callable[[np.ndarray, TokenSet, torch.Tensor], torch.Tensor]:
+    """:func:`second_look`'s ``keeps`` for :func:`subset_guard` with the same inputs:
+    :func:`~kigras_sumo.guard.surely_kept` of those rows."""
+    return lambda rows, ts_rows, act_rows: surely_kept(
+        ts_rows, cfg, vocab, act_rows, own.rows(rows), take_rows(leaders, rows))
 
 
 @dataclass(frozen=True)
@@ -180,5 +196,6 @@ def guarded_sample(logits: torch.Tensor, ts: TokenSet, cfg: GuardConfig, vocab: 
     if cfg.second_look:
         act, looked, redrawn = second_look(logits, act, ts, slot_rows, state,
                                            subset_guard(cfg, vocab, leaders, fence, first.own),
-                                           sampling, generator, vocab, masked)
+                                           sampling, generator, vocab, masked,
+                                           subset_keeps(cfg, vocab, leaders, first.own))
     return GuardedDraw(act, int((removed >= 0.01).sum()), looked, redrawn)

@@ -80,10 +80,12 @@ def route_segments(ts: TokenSet, reach: np.ndarray) -> tuple[torch.Tensor, torch
 def arc_checkpoints(speed: np.ndarray, half_length: np.ndarray, yaw_rates: np.ndarray,
                     horizon_s: float) -> tuple[torch.Tensor, torch.Tensor]:
     """Front-bumper positions (B, J, K, 2) m and headings (B, J, K) rad, in each target's
-    frame, after holding each of the J yaw rates (rad/s) at constant ``speed`` (B,) m/s
-    for k · 0.5 s, k = 1 … K (K = horizon / 0.5 s)."""
+    frame, after holding each of the J yaw rates (rad/s; (J,) for every target or (B, J)
+    each its own) at constant ``speed`` (B,) m/s for k · 0.5 s, k = 1 … K (K = horizon /
+    0.5 s). Each arc's numbers depend on its own speed and yaw rate only."""
     t = torch.arange(1, max(round(horizon_s / DT_MODEL), 1) + 1, dtype=torch.float64) * DT_MODEL
-    w = torch.as_tensor(yaw_rates, dtype=torch.float64)[None, :, None]  # (1, J, 1)
+    w = torch.as_tensor(yaw_rates, dtype=torch.float64)
+    w = w[None, :, None] if w.dim() == 1 else w[:, :, None]  # (1 or B, J, 1)
     v = torch.as_tensor(speed, dtype=torch.float64)[:, None, None]  # (B, 1, 1)
     head = w * t  # (1, J, K)
     small = w.abs() < 1e-6

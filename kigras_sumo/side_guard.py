@@ -59,15 +59,19 @@ def box_shapes(ts: TokenSet) -> tuple[np.ndarray, ...]:
     return centre, heading, np.hypot(*np.moveaxis(e0, -1, 0)), np.hypot(*np.moveaxis(e1, -1, 0))
 
 
-def _near_boxes(ts: TokenSet, centre: torch.Tensor, speed: np.ndarray) -> torch.Tensor:
+def _near_boxes(ts: TokenSet, centre: torch.Tensor, speed: np.ndarray
+                ) -> tuple[torch.Tensor, torch.Tensor]:
     """(B, N) indices (into the others, 0 … K−1) of the boxes that could be met within
-    FOLLOWER_S: the N nearest, N the most any target has within speed · FOLLOWER_S · 2 + 30 m
-    (padding: boxes that are masked or out of reach, harmless)."""
+    FOLLOWER_S — the N nearest, N the most any target has within speed · FOLLOWER_S · 2 +
+    30 m — and (B, N) bool, which of them are (the rest: padding, masked or out of reach).
+    Padding counts nothing: before, a box out of reach in a padding column was checked
+    like any other, so whether it counted hung on the other targets of its block."""
     dist = centre[:, 1:].norm(dim=-1)
     reach = torch.as_tensor(2.0 * speed * FOLLOWER_S + 30.0, dtype=torch.float32)[:, None]
     inside = torch.as_tensor(ts.agent_mask[:, 1:]) & (dist <= reach)
     n = max(int(inside.sum(1).max()), 1)
-    return torch.where(inside, dist, torch.full_like(dist, float("inf"))).argsort(1)[:, :n]
+    near = torch.where(inside, dist, torch.full_like(dist, float("inf"))).argsort(1)[:, :n]
+    return near, torch.gather(inside, 1, near)
 
 
 def _boxes_meet(d: torch.Tensor, heading_a: torch.Tensor, heading_b: torch.Tensor,
@@ -172,19 +176,23 @@ def steering_conflicts(ts: TokenSet, yaw_rates: np.ndarray, margin_m: float,
 
 
 def steering_counts(ts: TokenSet, yaw_rates: np.ndarray, margin_m: float,
-                    shapes: tuple[np.ndarray, ...] | None = None) -> torch.Tensor:
-    """(B, J) int, per yaw rate its conflicts — (box, checkpoint) pairs at which it would
-    bring the target into another box within CHECK_S, or cut in front of one coming from
-    behind beside it, or behind one ahead beside it, within FOLLOWER_S
+                    shapes: tuple[np.ndarray, ...] | None = None,
+                    straight: int | None = None) -> torch.Tensor:
+    """(B, J) int, per yaw rate (``yaw_rates`` (J,) rad/s, or (B, J) each target its own,
+    column ``straight`` straight on — by default the smallest of a (J,)) its conflicts —
+    (box, checkpoint) pairs at which it would bring the target into another box within
+    CHECK_S, or cut in front of one coming from behind beside it, or behind one ahead
+    beside it, within FOLLOWER_S
     (:func:`_gap_acceptance`). A box ahead that going straight meets too counts nothing
     (braking's business); the gap acceptance of the ones beside counts against straight
     on too, so that a car already angled across the lane line steers back. ``shapes``:
-    :func:`box_shapes` of ``ts`` if computed."""
+    :func:`box_shapes` of ``ts`` if computed. A target's counts at a yaw rate are the same
+    whatever the other yaw rates and targets computed with it (padding counts nothing)."""
     centre, heading, length, width = (torch.as_tensor(a, dtype=torch.float32)
                                       for a in shapes or box_shapes(ts))
     speed = np.maximum(ts.agent_velocity[:, 0, 0].astype(np.float64), 0.0)
     points, heads = arc_checkpoints(speed, np.zeros(len(speed)), yaw_rates, FOLLOWER_S)
-    near = _near_boxes(ts, centre, speed)  # (B, N) indices of the boxes within reach
+    near, valid = _near_boxes(ts, centre, speed)  # (B, N) the boxes within reach
     pick = lambda x: torch.gather(x[:, 1:], 1, near)  # noqa: E731 - (B, Ka) → (B, N)
     vel = torch.as_tensor(ts.agent_velocity[:, 1:], dtype=torch.float32)
     vel = torch.gather(vel, 1, near[..., None].expand(-1, -1, 2))
@@ -192,13 +200,13 @@ def steering_counts(ts: TokenSet, yaw_rates: np.ndarray, margin_m: float,
     rear = _rear(c, pick(heading), width[:, :1])  # (B, N)
     front = _ahead_beside(c, pick(heading), width[:, :1], pick(width))  # (B, N)
     w_o = pick(width)
-    valid = torch.gather(torch.as_tensor(ts.agent_mask[:, 1:]), 1, near)  # (B, N)
     gap_kept = _gap_acceptance(points, heads, speed, (length[:, 0], width[:, 0]),
                                (c, vel, pick(length), w_o), front & valid, rear & valid,
                                margin_m)
     met = _meetings(points, heads, speed, (length[:, 0], width[:, 0]),
                     (c, vel, pick(heading), pick(length), w_o), valid, rear,
-                    int(np.abs(yaw_rates).argmin()), margin_m)
+                    int(np.abs(yaw_rates).argmin()) if straight is None else straight,
+                    margin_m)
     return met + gap_kept  # (B, J) conflicts per yaw rate
 
 

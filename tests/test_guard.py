@@ -320,3 +320,26 @@ def test_a_car_cutting_in_ahead_is_a_leader_before_it_is_in_the_lane():
     assert np.isinf(gap(-cut_in))  # moving away
     assert np.isinf(gap(-np.arcsin(0.5 / 18)))  # drifting: not in the corridor within 1 s
     assert np.isinf(gap(cut_in, GuardConfig(cut_in_s=0.0)))  # the rule off
+
+
+def test_an_action_surely_kept_is_one_the_whole_mask_leaves_open():
+    # the second look checks the drawn action alone first; where that says "kept", the
+    # whole mask must agree — on a crowd with leaders, the fence off, every rule on
+    from kigras_sumo.guard import guard_mask, own_rules, surely_kept
+
+    rng = np.random.default_rng(3)
+    n = 150
+    ts = _crowd(n, rng, 0.3)
+    leaders = (rng.uniform(2, 80, n), rng.uniform(0, 20, n))
+    cfg = GuardConfig()
+    own = own_rules(ts, cfg, VOCAB)
+    unsafe = guard_mask(ts, cfg, VOCAB, leaders, own=own)
+    for seed in range(4):  # random actions: most of them removed
+        act = torch.randint(len(VOCAB), (n,), generator=torch.Generator().manual_seed(seed))
+        sure = surely_kept(ts, cfg, VOCAB, act, own, leaders)
+        assert not unsafe[sure, act[sure]].any()  # never "kept" where the mask removes it
+    # actions the mask leaves open (as the first look's draws are): in this dense crowd a
+    # fifth found without it (every yaw rate conflicts for many; 266 of 279 in the city)
+    ok = torch.multinomial((~unsafe).float(), 1, generator=torch.Generator().manual_seed(9))[:, 0]
+    sure = surely_kept(ts, cfg, VOCAB, ok, own, leaders)
+    assert 0.1 < sure.float().mean() and not unsafe[sure, ok[sure]].any()

@@ -162,3 +162,15 @@ def test_a_box_across_the_road_ahead_meets_only_when_close():
     assert _meet([3.2, 0.0], 0.0, math.pi / 2, car, car, 0.1)  # 3.2 − 2.3 − 0.9 = 0.0
     assert not _meet([3.5, 0.0], 0.0, math.pi / 2, car, car, 0.1)  # 0.3 m apart
     assert _meet([3.5, 0.0], 0.0, -math.pi / 2, car, car, 0.35)  # either way across
+
+
+def test_a_box_out_of_reach_counts_nothing_wherever_it_stands_in_the_batch():
+    # the target at 2 m/s looks 38 m around it; a car 45 m behind in the next lane at
+    # 35 m/s would be beside it within FOLLOWER_S — out of reach, it is not checked
+    # (before, it was whenever it filled a padding column of its batch's nearest boxes)
+    from kigras_sumo.side_guard import steering_counts
+
+    far = _tokens([(0.0, 0.0, 0.0, 2.0), (-45.0, LANE_WIDTH, 0.0, 35.0)])
+    alone = _tokens([(0.0, 0.0, 0.0, 2.0)])
+    counts = steering_counts(far, W, CFG.steer_margin_m)
+    assert torch.equal(counts, steering_counts(alone, W, CFG.steer_margin_m))
