@@ -355,11 +355,27 @@ def _lateral(ts: TokenSet, cfg: GuardConfig, vocab: ActionVocab,
     allowed, the fence won, and the car drifted on into that lane (and was hit)."""
     if not cfg.steer_clear:
         return hard
-    count = steering_counts(ts, vocab.yaw_rate_values, cfg.steer_margin_m, shapes).float()
-    if hard is not None:
-        count = count.masked_fill(hard, float("inf"))
+    count = _open_counts(ts, vocab.yaw_rate_values, cfg.steer_margin_m, shapes, hard)
     side = count > count.min(-1, keepdim=True).values
     return side if hard is None else hard | side
+
+
+def _open_counts(ts: TokenSet, w: np.ndarray, margin_m: float, shapes: tuple[np.ndarray, ...],
+                 hard: torch.Tensor | None) -> torch.Tensor:
+    """(B, J) float, the steering conflicts of the yaw rates ``w`` (J,) the hard rules leave
+    open (inf where ``hard`` (B, J) removes them), computed for those only (and straight
+    on): a target's count at a yaw rate does not depend on the others computed with it
+    (:func:`~kigras_sumo.side_guard.steering_counts`). Measured on 500 city cars: the hard
+    rules leave 9 of the 63 open on average, 22 at most."""
+    if hard is None:
+        return steering_counts(ts, w, margin_m, shapes).float()
+    m = max(int((~hard).sum(1).max()), 1)
+    cols = torch.argsort(hard.to(torch.int8), dim=1, stable=True)[:, :m]  # the open first
+    wanted = np.concatenate([w[cols.numpy()], np.full((len(cols), 1), w[np.abs(w).argmin()])],
+                            1)  # (B, m + 1), straight on last
+    found = steering_counts(ts, wanted, margin_m, shapes, straight=m)[:, :m].float()
+    found = found.masked_fill(torch.gather(hard, 1, cols), float("inf"))
+    return torch.full(hard.shape, float("inf")).scatter_(1, cols, found)
 
 
 def _first_wins(first: torch.Tensor | None, second: torch.Tensor | None

@@ -343,3 +343,16 @@ def test_an_action_surely_kept_is_one_the_whole_mask_leaves_open():
     ok = torch.multinomial((~unsafe).float(), 1, generator=torch.Generator().manual_seed(9))[:, 0]
     sure = surely_kept(ts, cfg, VOCAB, ok, own, leaders)
     assert 0.1 < sure.float().mean() and not unsafe[sure, ok[sure]].any()
+
+
+def test_steering_counted_at_the_open_yaw_rates_only_equals_all_of_them_counted():
+    from kigras_sumo.guard import _open_counts, hard_lateral
+    from kigras_sumo.side_guard import box_shapes, steering_counts
+
+    ts = _crowd(90, np.random.default_rng(5), 0.3)
+    hard = hard_lateral(ts, GuardConfig(), VOCAB)
+    assert hard is not None and 0 < hard.float().mean() < 1  # some open, some not
+    w = VOCAB.yaw_rate_values
+    full = steering_counts(ts, w, 0.2).float().masked_fill(hard, float("inf"))
+    assert torch.equal(_open_counts(ts, w, 0.2, box_shapes(ts), hard), full)
+    assert bool((full[~hard] > 0).any())  # conflicts among the open ones
