@@ -131,14 +131,12 @@ def _violation(ts: TokenSet, yaw_rates: np.ndarray, margin_m: float, heading_deg
     p = torch.cat([points.reshape(b, j * k, 2), torch.ones(b, j * k, 1)], -1)  # (B, JK, 3)
     along = p @ torch.stack([ux, uy, -(ax * ux + ay * uy)], 1)  # (B, JK, S)
     across = p @ torch.stack([uy, -ux, -(ax * uy - ay * ux)], 1)
-    dist2 = (along - length[:, None]).clamp_min_(0.0)  # beyond either end, in place
-    before = along.neg_().clamp_min_(0.0)
-    dist2.mul_(dist2).addcmul_(before, before).addcmul_(across, across)
+    past = along - along.clamp(min=torch.zeros_like(length)[:, None], max=length[:, None])
+    dist2 = past.mul_(past).addcmul_(across, across)  # past either end, and across
     h = heads.reshape(b, j * k, 1)  # same direction: cos(heading − segment's) ≥ cos(limit)
     cos = torch.cat([torch.cos(h), torch.sin(h)], -1) @ torch.stack([ux, uy], 1)
     match = (cos >= math.cos(math.radians(heading_deg))).logical_and_(mask[:, None])
-    dist2.masked_fill_(~match, NO_MATCH ** 2)
-    worst = (dist2.min(-1).values.sqrt() - margin_m).clamp_min(0.0)  # (B, JK)
+    worst = (torch.where(match, dist2, NO_MATCH ** 2).amin(-1).sqrt() - margin_m).clamp_min(0.0)
     ends = torch.cat([start, start + direction], 1)  # (B, 2S, 2)
     ahead = torch.cat([mask, mask], 1) & (ends[..., 0] > 0.0)  # the route known ahead:
     coverage = torch.where(ahead, ends.norm(dim=-1), torch.zeros_like(ends[..., 0])).amax(1)
