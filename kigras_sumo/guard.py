@@ -251,9 +251,10 @@ def surely_kept(ts: TokenSet, cfg: GuardConfig, vocab: ActionVocab, act: torch.T
     v = ts.agent_velocity[:, 0, 0].astype(np.float64)
     shapes = box_shapes(ts)
     rows = torch.arange(len(act))
-    ok = ~_longitudinal(ts, v, cfg, vocab, leaders, shapes, own.curve)[rows, act]
+    i, j = act // vocab.num_yaw_rate, act % vocab.num_yaw_rate  # accel, yaw-rate index
+    ok = ~_longitudinal(ts, v, cfg, vocab, leaders, shapes, own.curve,
+                        torch.as_tensor(vocab.accel_values)[i][:, None])[:, 0]
     ok &= ~_turning_on_the_spot(v, cfg, vocab)[rows, act]
-    j = act % vocab.num_yaw_rate  # action id = accel index · num_yaw_rate + yaw-rate index
     if own.hard is not None:
         ok &= ~own.hard[rows, j]
     if cfg.steer_clear:
@@ -286,19 +287,22 @@ def red_ahead(ts: TokenSet, reach_m: float = 30.0) -> np.ndarray:
 
 def _longitudinal(ts: TokenSet, v: np.ndarray, cfg: GuardConfig, vocab: ActionVocab,
                   leaders: tuple[np.ndarray, np.ndarray] | None,
-                  shapes: tuple[np.ndarray, ...], curve: np.ndarray | None) -> torch.Tensor:
+                  shapes: tuple[np.ndarray, ...], curve: np.ndarray | None,
+                  accel: torch.Tensor | None = None) -> torch.Tensor:
     """(B, A) bool: accelerations above the safe speed (leaders, bends: ``curve`` (B,)
     m/s, :func:`_curve`), and — standing where it could go — the ones that keep it
-    standing."""
+    standing. ``accel`` (B, 1) m/s² (float64): one acceleration per row tested instead
+    of the vocabulary's, (B, 1)."""
     gap, v_lead = leader_ahead(ts, cfg.corridor_m, cfg, shapes)
     clear = safe_speed(gap, v_lead, cfg)  # behind what stands or drives ahead
     if leaders is not None:
         clear = np.minimum(clear, safe_speed(*leaders, cfg))
     v_safe = clear if curve is None else np.minimum(clear, curve)  # … and before bends
     a_max = (v_safe - v) / DT_MODEL  # (B,) m/s², inf = free road
-    accel = torch.as_tensor(vocab.accel_values).repeat_interleave(vocab.num_yaw_rate)  # (A,)
-    unsafe = accel[None] > torch.as_tensor(a_max)[:, None]
-    unsafe &= accel[None] > accel.min()  # the strongest braking always remains
+    if accel is None:  # (1, A): action id = accel index · num_yaw_rate + yaw-rate index
+        accel = torch.as_tensor(vocab.accel_values).repeat_interleave(vocab.num_yaw_rate)[None]
+    unsafe = accel > torch.as_tensor(a_max)[:, None]
+    unsafe &= accel > float(vocab.accel_values.min())  # the strongest braking always remains
     # standing with the way clear: go (behaviour cloning learned that standing predicts
     # standing — from rest on a free road 66 % of its rollouts still stand after 10 s);
     # a bend ahead slows the start, it does not forbid it (a roundabout's entry: 4.6 m/s)
@@ -309,7 +313,7 @@ def _longitudinal(ts: TokenSet, v: np.ndarray, cfg: GuardConfig, vocab: ActionVo
     held = red_ahead(ts) if leaders is None else np.zeros(len(v), bool)
     restart = torch.as_tensor((v < cfg.restart_below) & (clear >= cfg.restart_clear)
                               & (a_max >= smallest_go) & ~held)
-    unsafe |= restart[:, None] & (accel[None] <= 0.0)
+    unsafe |= restart[:, None] & (accel <= 0.0)
     # slow where it could be faster: pull away (the same habit at speed — a queue's cars
     # crept behind leaders that drove off, and the queue drained at a fifth of SUMO's rate)
     # only where the leaders along the lanes are known (SUMO): from the tokens alone
@@ -321,7 +325,7 @@ def _longitudinal(ts: TokenSet, v: np.ndarray, cfg: GuardConfig, vocab: ActionVo
     keep_up = torch.as_tensor((v < cfg.keep_up_below) & (clear >= v + cfg.keep_up_margin)
                               & (a_max >= floor) & ~held
                               & ~traffic_near(ts, cfg, shapes=shapes))
-    return unsafe | (keep_up[:, None] & (accel[None] < floor))
+    return unsafe | (keep_up[:, None] & (accel < floor))
 
 
 def traffic_near(ts: TokenSet, cfg: GuardConfig, reach_m: float = 30.0,
