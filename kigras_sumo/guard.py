@@ -227,11 +227,15 @@ def unsafe_rows(ts: TokenSet, cfg: GuardConfig, vocab: ActionVocab = ActionVocab
     shapes = box_shapes(ts)  # every rule's view of the boxes, computed once
     if own is None:
         own = OwnRules(_hard_rows(ts, cfg, vocab, fence), _curve(ts, cfg))
-    unsafe = _longitudinal(ts, v, cfg, vocab, leaders, shapes, own.curve)
-    unsafe |= _turning_on_the_spot(v, cfg, vocab)
+    # the rules per acceleration (B, Na) and per yaw rate (B, Nw), met once in (B, Na, Nw)
+    per_accel = _longitudinal(ts, v, cfg, vocab, leaders, shapes, own.curve,
+                              torch.as_tensor(vocab.accel_values)[None])
+    unsafe = _turning_on_the_spot(v, cfg, vocab).view(len(v), vocab.num_accel, -1)
+    unsafe |= per_accel[:, :, None]
     lateral = _lateral(ts, cfg, vocab, shapes, own.hard)
     if lateral is not None:
-        unsafe |= lateral.repeat(1, vocab.num_accel)
+        unsafe |= lateral[:, None, :]
+    unsafe = unsafe.view(len(v), -1)  # action id = accel index · num_yaw_rate + yaw index
     # rules that leave nothing (steering back needs a turn the speed does not allow):
     # brake hard, straight on
     stop = int(vocab.token(0, int(np.abs(vocab.yaw_rate_values).argmin())))
@@ -291,8 +295,8 @@ def _longitudinal(ts: TokenSet, v: np.ndarray, cfg: GuardConfig, vocab: ActionVo
                   accel: torch.Tensor | None = None) -> torch.Tensor:
     """(B, A) bool: accelerations above the safe speed (leaders, bends: ``curve`` (B,)
     m/s, :func:`_curve`), and — standing where it could go — the ones that keep it
-    standing. ``accel`` (B, 1) m/s² (float64): one acceleration per row tested instead
-    of the vocabulary's, (B, 1)."""
+    standing. ``accel`` (B, 1) or (1, Na) m/s² (float64): these accelerations tested
+    instead of every action's, (B, 1) or (B, Na)."""
     gap, v_lead = leader_ahead(ts, cfg.corridor_m, cfg, shapes)
     clear = safe_speed(gap, v_lead, cfg)  # behind what stands or drives ahead
     if leaders is not None:
