@@ -1,5 +1,6 @@
-"""What is ahead of each target in its token set, and Krauss's safe speed behind it: the
-guard's longitudinal half (:mod:`kigras_sumo.guard`) reads them."""
+"""What is ahead of each target in its token set, and Krauss's safe speed behind it, a red
+light ahead, traffic near: the guard's longitudinal half (:mod:`kigras_sumo.guard`) reads
+them."""
 
 from __future__ import annotations
 
@@ -10,6 +11,7 @@ import numpy as np
 from kigras_sumo.constants import DT_MODEL
 from kigras_sumo.side_guard import box_shapes
 from kigras_sumo.tokens import TokenSet
+from kigras_sumo.types import SignalState
 
 if TYPE_CHECKING:
     from kigras_sumo.guard import GuardConfig
@@ -90,3 +92,31 @@ def safe_speed(gap: np.ndarray, v_lead: np.ndarray, cfg: GuardConfig) -> np.ndar
     with np.errstate(invalid="ignore"):
         v = -bt + np.sqrt(bt * bt + v_lead ** 2 + 2.0 * cfg.decel * g)
     return np.where(np.isfinite(gap), v, np.inf)
+
+
+def red_ahead(ts: TokenSet, reach_m: float = 30.0) -> np.ndarray:
+    """(B,) bool: a lane of the target's route within ``reach_m`` ahead shows red or
+    yellow in its tokens — a car standing there waits, it is not stuck (in SUMO the stop
+    line is a leader as well; NGSIM rollouts know only the tokens)."""
+    stop = np.isin(ts.map_signal, (SignalState.RED, SignalState.YELLOW)) & ts.map_on_route
+    x, y = ts.map_vectors[..., 2], ts.map_vectors[..., 3]  # (B, M, V) vector ends
+    near = ts.vector_mask & (x > -5.0) & (np.hypot(x, y) < reach_m)
+    return (stop & near.any(-1)).any(-1)
+
+
+def traffic_near(ts: TokenSet, cfg: GuardConfig, reach_m: float = 30.0,
+                 shapes: tuple[np.ndarray, ...] | None = None) -> np.ndarray:
+    """(B,) bool: traffic that makes pulling away unwise — a box heading more than
+    ``same_direction_deg`` away from the target's heading (crossing, turning, oncoming)
+    with its centre ahead of the target's rear and within ``reach_m``, or one beside
+    (centre within 4.5 m sideways, 6 m behind to 15 m ahead) closing in sideways faster
+    than 0.3 m/s. Measured: a learned left turner pulled away into the oncoming car it was
+    waiting for; queued cars pulled away into neighbours changing into their lane.
+    ``shapes``: :func:`~kigras_sumo.side_guard.box_shapes` of ``ts`` if already computed."""
+    centre, heading, _, _ = (a[:, 1:] for a in shapes or box_shapes(ts))  # (B, K, 2), (B, K)
+    x, y = centre[..., 0], centre[..., 1]
+    other = np.cos(heading) < np.cos(np.radians(cfg.same_direction_deg))
+    crossing = other & (np.hypot(x, y) < reach_m) & (x > -2.5)
+    vy = ts.agent_velocity[:, 1:, 1].astype(np.float64)
+    closing = (np.abs(y) < 4.5) & (x > -6.0) & (x < 15.0) & (y * vy < -0.3 * np.abs(y))
+    return (ts.agent_mask[:, 1:] & (crossing | closing)).any(-1)
