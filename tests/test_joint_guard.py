@@ -13,7 +13,7 @@ from kigras_sumo.joint_guard import (
     subset_guard,
     with_plans,
 )
-from kigras_sumo.sampling import SamplingConfig
+from kigras_sumo.sampling import SamplingConfig, sample
 from kigras_sumo.tokens import StaticMap, WorldState, build_tokens
 from kigras_sumo.types import AgentType
 
@@ -135,3 +135,38 @@ def test_a_first_look_computed_beforehand_draws_the_same():
     assert (draws[0].guarded, draws[0].looked) == (draws[1].guarded, draws[1].looked)
     masked, _ = guard_logits(logits, ts, cfg, VOCAB)
     assert torch.equal(torch.isinf(masked), look.unsafe)
+
+
+def test_the_drawn_action_checked_alone_first_changes_no_second_look():
+    # second_look with ``keeps`` (the shipped way: the whole mask only where the drawn
+    # action alone cannot tell) against without: the same actions and counts, on a crowd
+    # of learned cars that does redraw
+    from kigras_sumo.guard import apply_mask, own_rules
+    from kigras_sumo.joint_guard import first_look, subset_keeps
+
+    rng = np.random.default_rng(2)
+    n = 120
+    scene = pair_scene(FollowingPair("p", np.zeros(3), np.zeros(3), np.full(3, 50.0),
+                                     np.zeros(3), 4.5, 1.8, 4.5, 1.8))
+    world = WorldState(xy=np.column_stack([rng.uniform(-100, 300, n), rng.uniform(-4, 4, n)]),
+                       yaw=rng.normal(0.0, 0.1, n), speed=rng.uniform(0, 25, n),
+                       length=np.full(n, 4.5), width=np.full(n, 1.8),
+                       agent_type=np.full(n, AgentType.VEHICLE, np.int8), valid=np.ones(n, bool))
+    ts = build_tokens(world, np.arange(n), StaticMap.build(scene.roadmap), scene.signals[:, 0],
+                      np.repeat(scene.routes[[0]], n, 0))
+    state = np.column_stack([world.xy, world.yaw, world.speed])
+    cfg = GuardConfig()
+    look, slot_rows = first_look(ts, cfg, VOCAB), slot_rows_of(ts, np.arange(n), n)
+    assert torch.equal(look.own.hard, own_rules(ts, cfg, VOCAB).hard)
+    redrawn = 0
+    for seed in range(3):
+        logits = torch.randn(n, len(VOCAB), generator=torch.Generator().manual_seed(seed))
+        masked, _ = apply_mask(logits, look.unsafe)
+        act = sample(masked, SamplingConfig(), torch.Generator().manual_seed(seed))
+        guard = subset_guard(cfg, VOCAB, own=look.own)
+        runs = [second_look(logits, act, ts, slot_rows, state, guard, SamplingConfig(),
+                            torch.Generator().manual_seed(seed), VOCAB, masked, keeps)
+                for keeps in (None, subset_keeps(cfg, VOCAB, None, look.own))]
+        assert torch.equal(runs[0][0], runs[1][0]) and runs[0][1:] == runs[1][1:]
+        redrawn += runs[0][2]
+    assert redrawn > 0
