@@ -1,0 +1,157 @@
+"""Where a guarded decision round's time goes, timed from inside the controller; prints JSON.
+
+    python tools/round_parts.py [--grid 10] [--driven 500] [--window 20] [--warmup 400]
+                                [--sublane 0.8] [--capture F [--capture-round 40]] [--out F]
+
+On ``bench_cosim.py``'s city (the same cached network, demand, warm-up and attachment,
+``--guard --junctions sumo``), the controller's parts are wrapped with timers for
+``--window`` simulated seconds: the listener, the decision, and inside it the tokens, the
+segment where the fusion and the guard's first look run side by side (``beside_map``),
+the first look on its own thread, SUMO's leaders and fence, the KV cache, the draw and
+its second look; and per step the release checks, the moves, the CTRA integration. What
+the listener does not cover is SUMO's own step (``sumo_and_rest_s``). A sampling profiler
+misreads this process (its threads trade the GIL; ``libsumo.simulationStep`` holds it):
+time it from inside, as here.
+
+``--capture F`` also saves the arguments of one guarded draw (``guarded_sample``: the
+token set, the logits, leaders, fence, the first look …; round ``--capture-round``) with
+pickle, for timing the guard's parts on a real decision (``tools/guard_parts.py``).
+"""
+
+from __future__ import annotations
+
+import argparse
+import pickle
+import sys
+import time
+from collections import defaultdict
+from pathlib import Path
+
+import torch
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from bench_cosim import ROOT, make_city  # noqa: E402
+from bench_kinematics import emit, machine  # noqa: E402
+
+import kigras_sumo.sumo.controller as controller  # noqa: E402
+
+MODULE_PARTS = ("read_agents", "route_mask", "read_signals", "build_tokens", "token_batch",
+                "beside_map", "sumo_leaders", "carriageway_fence", "first_look",
+                "guarded_sample")  # functions the controller module calls, by name
+CONTROLLER_PARTS = ("_decide", "_first_look", "_release_checks", "_paused_checks",
+                    "_select_new", "_move", "_integrate", "_take_over", "_record_history")
+
+
+def timed(fn, key: str, totals: dict):
+    """``fn`` with its wall time added to ``totals[key]`` (s) at every call."""
+    def wrapper(*args, **kwargs):
+        start = time.perf_counter()
+        try:
+            return fn(*args, **kwargs)
+        finally:
+            totals[key] += time.perf_counter() - start
+    return wrapper
+
+
+def capturing(fn, path: Path, at: int):
+    """``fn`` (guarded_sample) that pickles its arguments to ``path`` at its ``at``-th call."""
+    calls = {"n": 0}
+
+    def wrapper(*args, **kwargs):
+        calls["n"] += 1
+        if calls["n"] == at:
+            tmp = path.with_suffix(path.suffix + ".tmp")
+            with open(tmp, "wb") as f:
+                pickle.dump((args, kwargs), f)
+            tmp.replace(path)
+        return fn(*args, **kwargs)
+    return wrapper
+
+
+def instrument(ctl, totals: dict, capture: Path | None = None, capture_round: int = 40):
+    """Wrap the parts (module functions by name, the controller's methods) with timers;
+    returns a function that undoes it."""
+    saved = {name: getattr(controller, name) for name in MODULE_PARTS}
+    for name, fn in saved.items():
+        wrapped = timed(fn, name, totals)
+        if name == "guarded_sample" and capture is not None:
+            wrapped = capturing(wrapped, capture, capture_round)
+        setattr(controller, name, wrapped)
+    for name in CONTROLLER_PARTS:
+        setattr(ctl, name, timed(getattr(ctl, name), name.lstrip("_"), totals))
+    ctl.cache.step = timed(ctl.cache.step, "cache", totals)
+
+    def undo():
+        for name, fn in saved.items():
+            setattr(controller, name, fn)
+        for name in CONTROLLER_PARTS:
+            ctl.__dict__.pop(name, None)
+        ctl.cache.__dict__.pop("step", None)
+    return undo
+
+
+def summary(totals: dict, wall_s: float, listener_s: float, rounds: int) -> dict:
+    """The parts (s over the window, and ms per decision round), SUMO's share."""
+    parts = {k: round(v, 3) for k, v in sorted(totals.items(), key=lambda kv: -kv[1])}
+    per_round = {k: round(1e3 * v / max(rounds, 1), 1) for k, v in parts.items()}
+    return {"wall_s": round(wall_s, 3), "listener_s": round(listener_s, 3),
+            "sumo_and_rest_s": round(wall_s - listener_s, 3), "rounds": rounds,
+            "parts_s": parts, "parts_ms_per_round": per_round}
+
+
+def main(argv: list[str] | None = None) -> int:
+    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    p.add_argument("--grid", type=int, default=10)
+    p.add_argument("--period", type=float, default=0.2, help="randomTrips period (s)")
+    p.add_argument("--driven", type=int, default=500)
+    p.add_argument("--window", type=float, default=20.0, help="timed simulated seconds")
+    p.add_argument("--warmup", type=float, default=400.0, help="plain-SUMO seconds first")
+    p.add_argument("--sublane", type=float, default=0.8, metavar="M")
+    p.add_argument("--capture", type=Path, help="pickle one guarded draw's arguments here")
+    p.add_argument("--capture-round", type=int, default=40)
+    p.add_argument("--out", type=Path)
+    args = p.parse_args(argv)
+    import libsumo as sim
+
+    from kigras_sumo.data.sumo_network import read_network
+    from kigras_sumo.guard import GuardConfig
+    from kigras_sumo.load import load_model
+    from kigras_sumo.sumo.listener import add_listener
+    from kigras_sumo.sumo.run import COLLISIONS, sublane_args
+
+    cfg = make_city(ROOT / "out" / "bench_city" / f"grid{args.grid}", args.grid, args.period)
+    net, model = read_network(cfg.parent / "city.net.xml"), load_model(None)
+    sim.start(["sumo", "-c", str(cfg), "--seed", "0", *COLLISIONS, *sublane_args(args.sublane)])
+    try:
+        while sim.simulation.getTime() < args.warmup - 1e-9:
+            sim.simulationStep()
+        ctl = controller.KigrasController(sim, model, net, controller.TakeoverConfig(
+            fraction=1.0, capacity=args.driven, junctions="sumo"), guard=GuardConfig())
+        add_listener(sim, ctl)
+        for _ in range(50):  # takeover needs 1 s of history (bench_cosim's untimed 5 s)
+            sim.simulationStep()
+        totals: dict = defaultdict(float)
+        step = ctl.step
+        ctl.step = timed(step, "listener", totals)
+        undo = instrument(ctl, totals, args.capture, args.capture_round)
+        start = time.perf_counter()
+        for _ in range(round(args.window / sim.simulation.getDeltaT())):
+            sim.simulationStep()
+        wall = time.perf_counter() - start
+        undo()
+        del ctl.step
+        listener = totals.pop("listener")
+        rounds = round(args.window / 0.5)
+        driven = len(ctl.driven)
+        ctl.detach()
+    finally:
+        sim.close()
+    emit({"benchmark": "round_parts", "machine": machine(), "grid": args.grid,
+          "driven_asked": args.driven, "driven_at_end": driven, "window_s": args.window,
+          "real_time_factor": round(args.window / wall, 3), "threads": torch.get_num_threads(),
+          **summary(totals, wall, listener, rounds)}, args.out)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
