@@ -71,9 +71,9 @@ def pooled(paths: list[Path]) -> str:
 
 
 def main(argv: list[str]) -> int:
-    if not argv:
+    if not argv or argv[0] in ("-h", "--help"):
         print(__doc__.strip(), file=sys.stderr)
-        return 2
+        return 0 if argv else 2
     print(HEADER)
     for arg in argv:
         try:
