@@ -27,8 +27,8 @@ import numpy as np
 import torch
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from bench_cosim import ROOT, make_city  # noqa: E402
 from bench_kinematics import emit, machine  # noqa: E402
+from guarded_city import add_city_args, guarded_city  # noqa: E402
 
 import kigras_sumo.sumo.controller as controller  # noqa: E402
 from kigras_sumo.parallel import beside_map, thread_map  # noqa: E402
@@ -87,38 +87,12 @@ def summarise(times: dict, skip: int = 1) -> dict:
 
 def main(argv: list[str] | None = None) -> int:
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    p.add_argument("--grid", type=int, default=10)
-    p.add_argument("--period", type=float, default=0.2, help="randomTrips period (s)")
-    p.add_argument("--driven", type=int, default=500)
-    p.add_argument("--window", type=float, default=30.0, help="timed simulated seconds")
-    p.add_argument("--warmup", type=float, default=400.0, help="plain-SUMO seconds first")
-    p.add_argument("--sublane", type=float, default=0.8, metavar="M")
+    add_city_args(p, 30.0)
     p.add_argument("--out", type=Path)
     args = p.parse_args(argv)
-    import libsumo as sim
-
-    from kigras_sumo.data.sumo_network import read_network
-    from kigras_sumo.guard import GuardConfig
-    from kigras_sumo.load import load_model
-    from kigras_sumo.sumo.listener import add_listener
-    from kigras_sumo.sumo.run import COLLISIONS, sublane_args
-
-    cfg = make_city(ROOT / "out" / "bench_city" / f"grid{args.grid}", args.grid, args.period)
-    net, model = read_network(cfg.parent / "city.net.xml"), load_model(None)
-    sim.start(["sumo", "-c", str(cfg), "--seed", "0", *COLLISIONS, *sublane_args(args.sublane)])
-    try:
-        while sim.simulation.getTime() < args.warmup - 1e-9:
-            sim.simulationStep()
-        ctl = controller.KigrasController(sim, model, net, controller.TakeoverConfig(
-            fraction=1.0, capacity=args.driven, junctions="sumo"), guard=GuardConfig())
-        add_listener(sim, ctl)
-        for _ in range(50):  # takeover needs 1 s of history (bench_cosim's untimed 5 s)
-            sim.simulationStep()
+    with guarded_city(args) as (sim, ctl):
         times = paired(sim, ctl, round(args.window / sim.simulation.getDeltaT()))
         driven = len(ctl.driven)
-        ctl.detach()
-    finally:
-        sim.close()
     emit({"benchmark": "paired_rounds", "machine": machine(), "grid": args.grid,
           "driven_asked": args.driven, "driven_at_end": driven, "window_s": args.window,
           "threads": torch.get_num_threads(), **summarise(times)}, args.out)

@@ -30,16 +30,18 @@ from pathlib import Path
 import torch
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from bench_cosim import ROOT, make_city  # noqa: E402
 from bench_kinematics import emit, machine  # noqa: E402
+from guarded_city import add_city_args, guarded_city  # noqa: E402
 
 import kigras_sumo.sumo.controller as controller  # noqa: E402
 
 MODULE_PARTS = ("read_agents", "route_mask", "read_signals", "build_tokens", "token_batch",
                 "beside_map", "sumo_leaders", "carriageway_fence", "first_look",
                 "guarded_sample")  # functions the controller module calls, by name
-CONTROLLER_PARTS = ("_decide", "_first_look", "_release_checks", "_paused_checks",
-                    "_select_new", "_move", "_integrate", "_take_over", "_record_history")
+CONTROLLER_PARTS = {"_decide": "decide", "_first_look": "first_look_with_its_inputs",
+                    "_release_checks": "release_checks", "_paused_checks": "paused_checks",
+                    "_select_new": "select_new", "_move": "move", "_integrate": "integrate",
+                    "_take_over": "take_over", "_record_history": "record_history"}
 
 
 def timed(fn, key: str, totals: dict):
@@ -77,8 +79,8 @@ def instrument(ctl, totals: dict, capture: Path | None = None, capture_round: in
         if name == "guarded_sample" and capture is not None:
             wrapped = capturing(wrapped, capture, capture_round)
         setattr(controller, name, wrapped)
-    for name in CONTROLLER_PARTS:
-        setattr(ctl, name, timed(getattr(ctl, name), name.lstrip("_"), totals))
+    for name, key in CONTROLLER_PARTS.items():
+        setattr(ctl, name, timed(getattr(ctl, name), key, totals))
     ctl.cache.step = timed(ctl.cache.step, "cache", totals)
 
     def undo():
@@ -101,38 +103,14 @@ def summary(totals: dict, wall_s: float, listener_s: float, rounds: int) -> dict
 
 def main(argv: list[str] | None = None) -> int:
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    p.add_argument("--grid", type=int, default=10)
-    p.add_argument("--period", type=float, default=0.2, help="randomTrips period (s)")
-    p.add_argument("--driven", type=int, default=500)
-    p.add_argument("--window", type=float, default=20.0, help="timed simulated seconds")
-    p.add_argument("--warmup", type=float, default=400.0, help="plain-SUMO seconds first")
-    p.add_argument("--sublane", type=float, default=0.8, metavar="M")
+    add_city_args(p, 20.0)
     p.add_argument("--capture", type=Path, help="pickle one guarded draw's arguments here")
     p.add_argument("--capture-round", type=int, default=40)
     p.add_argument("--out", type=Path)
     args = p.parse_args(argv)
-    import libsumo as sim
-
-    from kigras_sumo.data.sumo_network import read_network
-    from kigras_sumo.guard import GuardConfig
-    from kigras_sumo.load import load_model
-    from kigras_sumo.sumo.listener import add_listener
-    from kigras_sumo.sumo.run import COLLISIONS, sublane_args
-
-    cfg = make_city(ROOT / "out" / "bench_city" / f"grid{args.grid}", args.grid, args.period)
-    net, model = read_network(cfg.parent / "city.net.xml"), load_model(None)
-    sim.start(["sumo", "-c", str(cfg), "--seed", "0", *COLLISIONS, *sublane_args(args.sublane)])
-    try:
-        while sim.simulation.getTime() < args.warmup - 1e-9:
-            sim.simulationStep()
-        ctl = controller.KigrasController(sim, model, net, controller.TakeoverConfig(
-            fraction=1.0, capacity=args.driven, junctions="sumo"), guard=GuardConfig())
-        add_listener(sim, ctl)
-        for _ in range(50):  # takeover needs 1 s of history (bench_cosim's untimed 5 s)
-            sim.simulationStep()
+    with guarded_city(args) as (sim, ctl):
         totals: dict = defaultdict(float)
-        step = ctl.step
-        ctl.step = timed(step, "listener", totals)
+        ctl.step = timed(ctl.step, "listener", totals)
         undo = instrument(ctl, totals, args.capture, args.capture_round)
         start = time.perf_counter()
         for _ in range(round(args.window / sim.simulation.getDeltaT())):
@@ -140,12 +118,7 @@ def main(argv: list[str] | None = None) -> int:
         wall = time.perf_counter() - start
         undo()
         del ctl.step
-        listener = totals.pop("listener")
-        rounds = round(args.window / 0.5)
-        driven = len(ctl.driven)
-        ctl.detach()
-    finally:
-        sim.close()
+        listener, rounds, driven = totals.pop("listener"), round(args.window / 0.5), len(ctl.driven)
     emit({"benchmark": "round_parts", "machine": machine(), "grid": args.grid,
           "driven_asked": args.driven, "driven_at_end": driven, "window_s": args.window,
           "real_time_factor": round(args.window / wall, 3), "threads": torch.get_num_threads(),
