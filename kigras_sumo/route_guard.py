@@ -171,7 +171,7 @@ def curve_speed(ts: TokenSet, lateral_accel: float, decel: float) -> np.ndarray:
     rad/s the vocabulary has, and leaves its lane however the yaw rate is chosen."""
     # only the on-route centre-line pieces can hold a bend (a fifth of the pieces on the
     # capture of bench_cosim's city): each piece's limit from its own vectors, the same
-    # values as over all pieces (measured there, 500 cars, one thread: 32 → ~8 ms)
+    # values as over all pieces (measured there, 500 cars, one thread: 32.2 → 5.5 ms)
     pieces = (ts.map_on_route & (ts.map_type == MapType.LANE_CENTRE)
               & ts.vector_mask.any(-1))  # (B, M)
     half_len = np.abs(ts.agent_vectors[:, 0, :, 0]).max(-1).astype(np.float64)

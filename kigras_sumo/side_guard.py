@@ -64,8 +64,9 @@ def _near_boxes(ts: TokenSet, centre: torch.Tensor, speed: np.ndarray
     """(B, N) indices (into the others, 0 … K−1) of the boxes that could be met within
     FOLLOWER_S — the N nearest, N the most any target has within speed · FOLLOWER_S · 2 +
     30 m — and (B, N) bool, which of them are (the rest: padding, masked or out of reach).
-    Padding counts nothing: before, a box out of reach in a padding column was checked
-    like any other, so whether it counted hung on the other targets of its block."""
+    Padding is masked, so a target's counts depend on its own boxes alone, not on how many
+    the other targets of its block have (out of reach, a padding box met nothing anyway:
+    no count changed on 500 city cars)."""
     dist = centre[:, 1:].norm(dim=-1)
     reach = torch.as_tensor(2.0 * speed * FOLLOWER_S + 30.0, dtype=torch.float32)[:, None]
     inside = torch.as_tensor(ts.agent_mask[:, 1:]) & (dist <= reach)
