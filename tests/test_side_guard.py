@@ -164,10 +164,10 @@ def test_a_box_across_the_road_ahead_meets_only_when_close():
     assert _meet([3.5, 0.0], 0.0, -math.pi / 2, car, car, 0.35)  # either way across
 
 
-def test_a_box_out_of_reach_counts_nothing_wherever_it_stands_in_the_batch():
+def test_a_box_out_of_reach_counts_nothing():
     # the target at 2 m/s looks 38 m around it; a car 45 m behind in the next lane at
-    # 35 m/s would be beside it within FOLLOWER_S — out of reach, it is not checked
-    # (before, it was whenever it filled a padding column of its batch's nearest boxes)
+    # 35 m/s would be beside it within FOLLOWER_S — out of reach (here the only box, so
+    # it fills the padding column of the nearest boxes), it counts nothing
     from kigras_sumo.side_guard import steering_counts
 
     far = _tokens([(0.0, 0.0, 0.0, 2.0), (-45.0, LANE_WIDTH, 0.0, 35.0)])
