@@ -105,7 +105,7 @@ def trace_guard(scenario: str, vids: list[str], t0: float, t1: float, seed: int,
     now: dict[int, dict] = {}  # batch row → this decision's record, for the second look
 
     def watched(logits, ts, cfg, vocab, sampling, generator, state, slot_rows, leaders=None,
-                fence=None):
+                fence=None, first=None):
         order = list(ctl.driven)  # the order of the controller's batch
         now.clear()
         if t0 <= sim.simulation.getTime() <= t1:
@@ -117,12 +117,12 @@ def trace_guard(scenario: str, vids: list[str], t0: float, t1: float, seed: int,
                                                  take_rows(fence, k), take_rows(leaders, k))})
                 now[k.start] = rows[-1]
         return plain(logits, ts, cfg, vocab, sampling, generator, state, slot_rows, leaders,
-                     fence)
+                     fence, first)
 
     def looked(logits, act, ts, slot_rows, state, guard, sampling, generator, vocab,
-               first=None):
+               first=None, keeps=None):
         out = plain_look(logits, act, ts, slot_rows, state, guard, sampling, generator, vocab,
-                         first)
+                         first, keeps)
         _second(now, act, out[0], ts, slot_rows, state, vocab)
         return out
 
@@ -137,6 +137,9 @@ def trace_guard(scenario: str, vids: list[str], t0: float, t1: float, seed: int,
         controller.guarded_sample, joint_guard.second_look = plain, plain_look
         ctl.detach()
         sim.close()
+    if ctl.counters.errors:  # a wrapper out of step with the controller's calls fails there
+        raise RuntimeError(f"trace_guard: {ctl.counters.errors} controller errors: this is not "
+                           "the simulation `kigras-sumo run` makes")
     return rows
 
 
