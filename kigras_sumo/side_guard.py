@@ -45,6 +45,11 @@ CHECK_S = 1.0  # checkpoints every 0.5 s up to this …
 FOLLOWER_S = 2.0  # … and up to this for boxes coming from behind beside the target,
 B_SAFE = 3.0  # … which must not have to brake harder than this (m/s²) for a cut-in …
 MIN_GAP_M = 1.0  # … nor come closer than this
+STRAIGHT_BEHIND_M = 0.9  # a box from behind within this sideways is straight behind: a
+# car's half width, whatever the target's — it was the target's half width, and behind a
+# learned van (2.0 m) a SUMO car 1.0 m aside in the next lane, closing at 4–5 m/s from
+# 22 m, counted as straight behind: no yaw rate conflicted, the van stayed in its path
+# and was hit (freeway, seed 22, 1,089.7 s; SUMO sees the van on its own lane only)
 
 
 def box_shapes(ts: TokenSet) -> tuple[np.ndarray, ...]:
@@ -98,16 +103,16 @@ def _boxes_meet(d: torch.Tensor, heading_a: torch.Tensor, heading_b: torch.Tenso
             & within(cb, sb, lb + la * c + wa * s, wb + la * s + wa * c))
 
 
-def _rear(centre: torch.Tensor, heading: torch.Tensor, ego_width: torch.Tensor) -> torch.Tensor:
+def _rear(centre: torch.Tensor, heading: torch.Tensor) -> torch.Tensor:
     """(B, N) bool: which boxes (centres (B, N, 2), headings (B, N), in the
-    target's frame) come from behind beside the target (width ``ego_width`` (B, 1)) —
-    centre behind its centre, heading within 45° of its heading, not straight behind it
-    (its centre within the target's half width: a rear-end steering cannot fix). A box
-    overlapping the target's width less than that counts: the target reaches into its
-    lane, and is steered out of its way (SUMO sees a learned car on the lane of its
-    centre only; measured on the freeway, 30 min: 7 of 12 collisions were SUMO's cars
-    running into learned cars whose centre sat 1.1–1.5 m off their lane's centre line)."""
-    beside = centre[..., 1].abs() > 0.5 * ego_width
+    target's frame) come from behind beside the target — centre behind its centre,
+    heading within 45° of its heading, not straight behind it (its centre within
+    STRAIGHT_BEHIND_M sideways: a rear-end steering cannot fix). A box overlapping the
+    target's width less than that counts: the target reaches into its lane, and is
+    steered out of its way (SUMO sees a learned car on the lane of its centre only;
+    measured on the freeway, 30 min: 7 of 12 collisions were SUMO's cars running into
+    learned cars whose centre sat 1.1–1.5 m off their lane's centre line)."""
+    beside = centre[..., 1].abs() > STRAIGHT_BEHIND_M
     return (centre[..., 0] < 0.0) & (torch.cos(heading) > math.cos(math.radians(45.0))) & beside
 
 
@@ -198,7 +203,7 @@ def steering_counts(ts: TokenSet, yaw_rates: np.ndarray, margin_m: float,
     vel = torch.as_tensor(ts.agent_velocity[:, 1:], dtype=torch.float32)
     vel = torch.gather(vel, 1, near[..., None].expand(-1, -1, 2))
     c = torch.gather(centre[:, 1:], 1, near[..., None].expand(-1, -1, 2))
-    rear = _rear(c, pick(heading), width[:, :1])  # (B, N)
+    rear = _rear(c, pick(heading))  # (B, N)
     front = _ahead_beside(c, pick(heading), width[:, :1], pick(width))  # (B, N)
     w_o = pick(width)
     gap_kept = _gap_acceptance(points, heads, speed, (length[:, 0], width[:, 0]),

@@ -174,3 +174,24 @@ def test_a_box_out_of_reach_counts_nothing():
     alone = _tokens([(0.0, 0.0, 0.0, 2.0)])
     counts = steering_counts(far, W, CFG.steer_margin_m)
     assert torch.equal(counts, steering_counts(alone, W, CFG.steer_margin_m))
+
+
+def test_a_car_behind_one_metre_aside_counts_as_beside_a_van_too():
+    # traced (freeway, seed 22, 1,089.7 s): a learned van (2.0 m wide) sat 1.5 m off its
+    # lane's centre; a SUMO car 1.0 m to its side behind, 4.8 m/s faster, counted as
+    # straight behind (within the van's half width) — no yaw rate conflicted, and it hit
+    from kigras_sumo.side_guard import steering_counts
+
+    scene = pair_scene(FollowingPair("p", np.zeros(3), np.zeros(3), np.full(3, 500.0),
+                                     np.zeros(3), 4.5, 1.8, 4.5, 1.8))
+    for width, length in ((1.8, 4.6), (2.0, 5.5)):
+        world = WorldState(xy=np.array([[0.0, 0.0], [-9.0, 1.0]]), yaw=np.zeros(2),
+                           speed=np.array([11.8, 16.6]), length=np.array([length, 4.6]),
+                           width=np.array([width, 1.8]),
+                           agent_type=np.full(2, AgentType.VEHICLE, np.int8),
+                           valid=np.ones(2, bool))
+        ts = build_tokens(world, np.array([0]), StaticMap.build(scene.roadmap),
+                          scene.signals[:, 0], np.ones((1, 3), bool))
+        count = steering_counts(ts, W, CFG.steer_margin_m)[0].numpy()
+        assert count[STRAIGHT] > count.min() and count[W > 0.1].min() > count.min()
+        assert count[W < -0.1].min() == count.min()  # steering back, away from it
