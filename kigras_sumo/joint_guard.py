@@ -109,22 +109,34 @@ def second_look(logits: torch.Tensor, act: torch.Tensor, ts: TokenSet, slot_rows
     if not bool(removed.any()):
         return act, len(looked), 0
     again = taken[removed]
-    masked = masked[removed] if first is None else both_looks(first[again], masked[removed])
+    masked = (masked[removed] if first is None
+              else both_looks(first[again], masked[removed], vocab.num_yaw_rate))
     act = act.clone()
     act[again] = sample(masked, sampling, generator)
     return act, len(looked), int(removed.sum())
 
 
-def both_looks(first: torch.Tensor, second: torch.Tensor) -> torch.Tensor:
+def both_looks(first: torch.Tensor, second: torch.Tensor, num_yaw_rate: int) -> torch.Tensor:
     """(N, A) the second look's logits ``second`` with the actions the first look removed
     (−inf in ``first`` (N, A)) removed too — the first look saw SUMO's cars, the map and
-    the fence as the second does; where together they leave nothing, the second alone.
-    Traced on the freeway (seed 3, 1,105.5 s): a car the first look allowed only to steer
-    right was drawn again, by the second look alone, into a lane change left in front of
-    a car 15 m/s faster."""
+    the fence as the second does. Traced on the freeway (seed 3, 1,105.5 s): a car the
+    first look allowed only to steer right was drawn again, by the second look alone, into
+    a lane change left in front of a car 15 m/s faster. Where together they leave nothing,
+    the second's actions no faster than the first look's fastest acceleration (actions:
+    accel index · ``num_yaw_rate`` + yaw-rate index, accelerations ascending), and where
+    that leaves nothing too, the second alone. Traced on the freeway (seed 24, 2,743.5 s):
+    the first look left only the hardest braking behind a car cutting in 4.9 m ahead, the
+    second look alone (the cutting car's plan led away) drew −0.3 m/s² instead; braking
+    too little for 1.5 s, the car hit it."""
     both = torch.where(torch.isinf(first), first, second)
-    empty = torch.isinf(both).all(-1, keepdim=True)
-    return torch.where(empty, second, both)
+    n = len(first)
+    shut = torch.isinf(first).view(n, -1, num_yaw_rate).all(-1)  # (N, Na) accelerations
+    fastest = (~shut).float().cumsum(-1).argmax(-1)  # the first look's fastest open one
+    above = torch.arange(shut.shape[1])[None] > fastest[:, None]  # (N, Na)
+    capped = second.view(n, -1, num_yaw_rate).masked_fill(above[..., None], float("-inf"))
+    capped = capped.view(n, -1)
+    fallback = torch.where(torch.isinf(capped).all(-1, keepdim=True), second, capped)
+    return torch.where(torch.isinf(both).all(-1, keepdim=True), fallback, both)
 
 
 def subset_guard(cfg: GuardConfig, vocab: ActionVocab,

@@ -62,11 +62,11 @@ def segments_in_reach(ts: TokenSet, margin_m: float, horizon_s: float) -> np.nda
     return _in_reach(ts, _reach(ts, margin_m, horizon_s)).sum(1)
 
 
-def route_segments(ts: TokenSet, reach: np.ndarray) -> tuple[torch.Tensor, torch.Tensor,
-                                                               torch.Tensor]:
+def route_segments(ts: TokenSet, reach: np.ndarray) -> tuple[torch.Tensor, ...]:
     """The on-route centre-line vectors of each target within ``reach`` (B,) m of it,
-    compacted: start points (B, S, 2), direction vectors (B, S, 2), mask (B, S); frames
-    are the targets' own (m)."""
+    compacted: start points (B, S, 2), direction vectors (B, S, 2), mask (B, S) and which
+    end where the lane known stops (B, S) bool (:func:`_open_ends`); frames are the
+    targets' own (m)."""
     b, m, v, _ = ts.map_vectors.shape
     seg = ts.map_vectors.reshape(b, m * v, 4)
     keep = _in_reach(ts, reach)
@@ -74,7 +74,22 @@ def route_segments(ts: TokenSet, reach: np.ndarray) -> tuple[torch.Tensor, torch
     order = np.argsort(~keep, axis=1, kind="stable")[:, :s]
     seg = torch.from_numpy(np.take_along_axis(seg, order[..., None], 1).astype(np.float32))
     mask = torch.from_numpy(np.take_along_axis(keep, order, 1))
-    return seg[..., :2], seg[..., 2:] - seg[..., :2], mask
+    open_end = torch.from_numpy(np.take_along_axis(_open_ends(ts), order, 1)) & mask
+    return seg[..., :2], seg[..., 2:] - seg[..., :2], mask, open_end
+
+
+def _open_ends(ts: TokenSet) -> np.ndarray:
+    """(B, M·V) bool: the last vector of each on-route centre-line piece where no other
+    such piece of the tokens begins within 0.5 m of its end — where the lane known ahead
+    stops (the tokens' pieces run out, or the route ends)."""
+    b, m, v, _ = ts.map_vectors.shape
+    valid = ts.vector_mask  # (B, M, V), a prefix of each piece
+    last = valid & ~np.concatenate([valid[..., 1:], np.zeros_like(valid[..., :1])], -1)
+    end = (ts.map_vectors[..., 2:] * last[..., None]).sum(-2)  # (B, M, 2) each piece's end
+    route = ts.map_on_route & (ts.map_type == MapType.LANE_CENTRE) & valid[..., 0]
+    gap = np.linalg.norm(end[:, :, None] - ts.map_vectors[:, None, :, 0, :2], axis=-1)
+    continued = ((gap < 0.5) & route[:, None, :]).any(-1)  # (B, M)
+    return (last & ~continued[..., None]).reshape(b, m * v)
 
 
 def arc_checkpoints(speed: np.ndarray, half_length: np.ndarray, yaw_rates: np.ndarray,
@@ -121,7 +136,7 @@ def _violation(ts: TokenSet, yaw_rates: np.ndarray, margin_m: float, heading_deg
     ego = ts.agent_vectors[:, 0, :, :2]
     half_len = np.abs(ego[..., 0]).max(-1).astype(np.float64)
     speed = np.maximum(ts.agent_velocity[:, 0, 0].astype(np.float64), 0.0)
-    start, direction, mask = route_segments(ts, _reach(ts, margin_m, horizon_s))
+    start, direction, mask, open_end = route_segments(ts, _reach(ts, margin_m, horizon_s))
     points, heads = arc_checkpoints(speed, half_len, yaw_rates, horizon_s)
     b, j, k, _ = points.shape
     length = direction.norm(dim=-1).clamp_min(1e-6)  # (B, S)
@@ -133,6 +148,14 @@ def _violation(ts: TokenSet, yaw_rates: np.ndarray, margin_m: float, heading_deg
     across = p @ torch.stack([uy, -ux, -(ax * uy - ay * ux)], 1)
     past = along - along.clamp(min=torch.zeros_like(length)[:, None], max=length[:, None])
     dist2 = past.mul_(past).addcmul_(across, across)  # past either end, and across
+    # in line with a lane past where its known pieces stop: on the route, as far as the
+    # tokens tell (traced on the freeway, seed 24, 290.5 s: every lane's pieces stopped at
+    # 42 m; straight on, the front bumper's checkpoint at 1.5 s lay 1.9 m past its lane's
+    # last end — within the coverage below, set by a lane 16 m aside —, route keeping
+    # removed straight on and left only a steer into the next lane, behind a car 13 m/s
+    # slower; it hit it)
+    dist2.masked_fill_(open_end[:, None] & (along > length[:, None])
+                       & (across.abs() <= margin_m), 0.0)
     h = heads.reshape(b, j * k, 1)  # same direction: cos(heading − segment's) ≥ cos(limit)
     cos = torch.cat([torch.cos(h), torch.sin(h)], -1) @ torch.stack([ux, uy], 1)
     match = (cos >= math.cos(math.radians(heading_deg))).logical_and_(mask[:, None])

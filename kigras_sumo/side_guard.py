@@ -145,7 +145,8 @@ def _gap_acceptance(points: torch.Tensor, heads: torch.Tensor, speed: np.ndarray
     box's width, in front of one coming from behind (``behind`` (B, N)) so close that it
     would have to brake harder than B_SAFE, or closer than MIN_GAP_M (MOBIL's safety
     criterion); or behind one ahead (``ahead``) closer than MIN_GAP_M + DT_MODEL · its
-    speed, or so close that the target would have to brake harder than B_SAFE. Others:
+    speed, or so close that the target would have to brake harder than B_SAFE — at a
+    checkpoint, or passing its side between two. Others:
     (centre, velocity (B, N, 2), length, width (B, N)) at constant velocity. Only the
     boxes beside are computed with."""
     take = _compact(ahead | behind)  # the boxes beside only
@@ -164,7 +165,11 @@ def _gap_acceptance(points: torch.Tensor, heads: torch.Tensor, speed: np.ndarray
     dv = (s * (v * torch.cos(heads)[:, :, None] - vel[:, None, :, None, 0])).clamp_min(0.0)
     need = dv * dv / (2.0 * (gap - MIN_GAP_M).clamp_min(0.1))
     close = gap < MIN_GAP_M + (s > 0) * DT_MODEL * v
-    hit = (dy.abs() < side) & ~passed & (close | (need > B_SAFE)) & (s != 0)
+    start = -centre[:, None, :, None, 1]  # (B, 1, n, 1): dy now
+    crossed = torch.cat([start.expand_as(dy[..., :1]), dy[..., :-1]], -1) * dy < 0.0
+    # crossed: its lane passed between two checkpoints (at 31 m/s, 0.39 rad/s goes 1.5 m
+    # sideways in the first 0.5 s and 6 m in the first second: past a car 3.7 m aside)
+    hit = ((dy.abs() < side) | crossed) & ~passed & (close | (need > B_SAFE)) & (s != 0)
     return hit.sum((-1, -2))
 
 

@@ -203,7 +203,15 @@ def _select_agents(world: WorldState, targets: np.ndarray, cfg: TokenConfig
 
 
 def _agent_tokens(world: WorldState, targets: np.ndarray, cfg: TokenConfig) -> dict:
-    idx, mask = _select_agents(world, targets, cfg)
+    return agent_tokens(world, targets, *_select_agents(world, targets, cfg))
+
+
+def agent_tokens(world: WorldState, targets: np.ndarray, idx: np.ndarray, mask: np.ndarray
+                 ) -> dict:
+    """The :class:`TokenSet` agent fields (``agent_*``) of the agents ``idx`` (B, K) world
+    indices (``mask`` (B, K) bool: which are real) in the frames of ``targets`` (B,) — the
+    one encoding of boxes, for the tokens and for the guard's wider view
+    (:mod:`kigras_sumo.far_view`)."""
     corners = box_corners(world.xy, world.yaw, world.length, world.width)  # (A, 4, 2)
     ring = np.concatenate([corners, corners[:, :1]], axis=1)  # (A, 5, 2): closed outline
     x, y = _to_frame(ring[idx, :, 0], ring[idx, :, 1], world.xy[targets], world.yaw[targets])

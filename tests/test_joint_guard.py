@@ -93,11 +93,16 @@ def test_far_apart_the_second_look_changes_nothing(gap_m):
 
 def test_both_looks_keep_what_the_first_removed_unless_nothing_is_left():
     inf = float("-inf")
-    first = torch.tensor([[0.0, inf, 0.0, inf], [inf, inf, 0.0, inf]])
-    second = torch.tensor([[1.0, 2.0, inf, inf], [1.0, 2.0, inf, 3.0]])
-    out = both_looks(first, second)
+    # two accelerations (slower first) × two yaw rates: action = accel · 2 + yaw rate
+    first = torch.tensor([[0.0, inf, 0.0, inf], [inf, inf, 0.0, inf], [0.0, inf, inf, inf],
+                          [inf, inf, inf, 0.0]])
+    second = torch.tensor([[1.0, 2.0, inf, inf], [1.0, 2.0, inf, 3.0], [inf, 2.0, inf, 3.0],
+                           [inf, inf, 1.0, inf]])
+    out = both_looks(first, second, 2)
     assert out[0].tolist() == [1.0, inf, inf, inf]  # what both leave
-    assert torch.equal(out[1], second[1])  # together nothing: the second look alone
+    assert torch.equal(out[1], second[1])  # together nothing, the first's fastest the faster
+    assert out[2].tolist() == [inf, 2.0, inf, inf]  # … no faster than the first's fastest
+    assert torch.equal(out[3], second[3])  # that leaves nothing either: the second alone
 
 
 def test_a_second_draw_stays_within_the_first_look():

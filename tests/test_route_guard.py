@@ -1,6 +1,7 @@
 """The guard beyond safe speed: route keeping, bends, steering clear, restart, give-way, stuck."""
 
 from dataclasses import replace
+from pathlib import Path
 
 import numpy as np
 import torch
@@ -356,3 +357,33 @@ def test_a_car_released_on_an_internal_lane_that_leads_elsewhere_gets_its_route_
             roads.append(sim.vehicle.getRoadID("v"))
         assert not pending  # restored (BC_0's end, then the ramp)
         assert "CR2" in roads  # without the retry: BC → CD at the end of BC_0, standing
+
+
+def test_straight_on_stays_open_where_the_tokens_pieces_stop_ahead_in_every_lane():
+    # the freeway's six-lane weave, the leftmost lane at 27.7 m/s: the tokens' 64 pieces
+    # stop ~42 m ahead in every lane; the checkpoint straight on at 1.5 s lies past its
+    # lane's last piece but within the reach of a lane 16 m aside (seed 24, 290.5 s)
+    import sumolib
+
+    from kigras_sumo.data.sumo_network import read_network
+    from kigras_sumo.geometry import front_to_centre
+
+    path = Path(__file__).resolve().parents[1] / "networks" / "freeway" / "freeway.net.xml"
+    net, shapes = read_network(path), sumolib.net.readNet(str(path))
+    lane = shapes.getLane("BC_5")
+    x, y = sumolib.geomhelper.positionAtShapeOffset(lane.getShape(), 300.0)
+    (x0, y0), (x1, y1) = lane.getShape()[:2]  # a straight lane
+    yaw = np.arctan2(y1 - y0, x1 - x0)
+    centre = front_to_centre(np.array([[x, y]]), np.array([yaw]), np.array([4.5]))[0]
+    world = WorldState(xy=centre[None], yaw=np.array([yaw]), speed=np.array([27.7]),
+                       length=np.array([4.5]), width=np.array([1.8]),
+                       agent_type=np.array([AgentType.VEHICLE], np.int8), valid=np.ones(1, bool))
+    route = np.array([[lid.split("_")[0] in ("AB", "BC", "CD", ":B", ":C")
+                       for lid in net.roadmap.lane_ids]])
+    ts = build_tokens(world, np.array([0]), StaticMap.build(net.roadmap),
+                      np.zeros(len(net.roadmap.lane_ids), np.int8), route)
+    w = VOCAB.yaw_rate_values
+    removed = off_route(ts, w, CFG.route_margin_m, CFG.route_heading_deg, CFG.route_horizon_s,
+                        CFG.route_tolerance_m)[0].numpy()
+    assert not removed[(w > -0.06) & (w < 0.01)].any()  # straight on, a nudge right
+    assert removed[w > 0.04].all()  # left of the leftmost lane: off the road

@@ -13,7 +13,8 @@ set; each as the smallest, the largest and how many, rad/s), those every rule to
 left (``open``; the first look's) and the accelerations (``accel_open``, m/s²), the
 leader in its tokens and SUMO's along its lanes (``leader``, ``sumo_leader``: gap m,
 speed m/s), the steering rule's conflict count per yaw rate within ±0.5 rad/s
-(``side_counts``), the boxes near it in its frame (x ahead, y left, m; heading deg;
+(``side_counts``) and which rules alone remove each of them (``removed_by``: F the fence,
+R route keeping, S steering clear, . none), the boxes near it in its frame (x ahead, y left, m; heading deg;
 speed m/s; within 40 m ahead or behind and 5 m beside), the second look
 (``first_action`` drawn at the first; ``looked``: a learned neighbour's plan differed;
 ``redrawn``; the learned boxes with their planned velocity ahead and left, ``plans``)
@@ -80,6 +81,10 @@ def _view(sim, vid: str, k: int, logits, ts, cfg, vocab, fence, leaders=None) ->
             "sumo_leader": None if leaders is None else _pair(leaders[0][k], leaders[1][k]),
             "side_counts": {f"{x:+.2f}": int(c) for x, c in zip(w, count, strict=True)
                             if abs(x) <= COUNTS_WITHIN + 1e-9},
+            "removed_by": {f"{x:+.2f}": "".join(c for c, on in zip("FRS", r, strict=True)
+                                                 if on) or "."
+                           for x, *r in zip(w, fenced, route, side, strict=True)
+                           if abs(x) <= COUNTS_WITHIN + 1e-9},
             "boxes": _boxes(ts, k)}
 
 

@@ -26,6 +26,7 @@ import torch
 from kigras_sumo.actions import ActionVocab
 from kigras_sumo.constants import DT_MODEL
 from kigras_sumo.data.sumo_network import SumoNetwork
+from kigras_sumo.far_view import with_far
 from kigras_sumo.geometry import centre_to_front, yaw_to_sumo_angle
 from kigras_sumo.guard import GuardConfig
 from kigras_sumo.joint_guard import first_look, guarded_sample, slot_rows_of
@@ -254,13 +255,15 @@ class KigrasController:
                 act = sample(self.cache.step(self.model, h, slots), self.sampling, self._gen)
             else:  # the guard's first look reads the world, not the logits: beside the model
                 chunks, join = self.model.encode_chunks(batch, torch.get_num_threads())
+                view = (with_far(ts, world, rows, radius_m=self.guard.far_view_m)
+                        if self.guard.far_view_m else ts)  # the guard's: wider ahead
                 parts, (look, leaders, fence) = beside_map(
-                    self.model.fuse, chunks, lambda: self._first_look(ts, vids, world, index))
+                    self.model.fuse, chunks, lambda: self._first_look(view, vids, world, index))
                 logits = self.cache.step(self.model, join(parts)[:, 0], slots)
-                draw = guarded_sample(logits, ts, self.guard, self.vocab, self.sampling,
+                draw = guarded_sample(logits, view, self.guard, self.vocab, self.sampling,
                                       self._gen, np.stack([self.driven[v].state for v in vids]),
-                                      slot_rows_of(ts, rows, len(world.valid)), leaders, fence,
-                                      look)
+                                      slot_rows_of(view, rows, len(world.valid)), leaders,
+                                      fence, look)
                 self.counters.count_guard(draw)
                 act = draw.actions
         self.prev[slots] = act
