@@ -5,8 +5,9 @@
 
 On ``bench_cosim.py``'s city (the same cached network, demand, warm-up and attachment,
 ``--guard --junctions sumo``), the controller's parts are wrapped with timers for
-``--window`` simulated seconds: the listener, the decision, and inside it the tokens, the
-segment where the fusion and the guard's first look run side by side (``beside_map``),
+``--window`` simulated seconds: the listener, the decision, and inside it the tokens,
+the guard's wider view (``with_far``), the segment where the fusion and the guard's
+first look run side by side (``beside_map``),
 the first look on its own thread, SUMO's leaders and fence, the KV cache, the draw and
 its second look; and per step the release checks, the moves, the CTRA integration. What
 the listener does not cover is SUMO's own step (``sumo_and_rest_s``). A sampling profiler
@@ -36,7 +37,7 @@ from guarded_city import add_city_args, guarded_city  # noqa: E402
 import kigras_sumo.sumo.controller as controller  # noqa: E402
 
 MODULE_PARTS = ("read_agents", "route_mask", "read_signals", "build_tokens", "token_batch",
-                "beside_map", "sumo_leaders", "carriageway_fence", "first_look",
+                "with_far", "beside_map", "sumo_leaders", "carriageway_fence", "first_look",
                 "guarded_sample")  # functions the controller module calls, by name
 CONTROLLER_PARTS = {"_decide": "decide", "_first_look": "first_look_with_its_inputs",
                     "_release_checks": "release_checks", "_paused_checks": "paused_checks",
