@@ -31,17 +31,19 @@ def _scene(cars: list[tuple[float, float, float, float]]):
     return world, ts
 
 
-def test_it_adds_the_boxes_ahead_and_the_faster_ones_behind_beyond_the_tokens():
+def test_it_adds_the_much_slower_boxes_ahead_and_much_faster_behind_beyond_the_tokens():
     world, ts = _scene([
         (200.0, 0.0, 0.0, 30.0),  # 0: the target
         (230.0, 0.0, 0.0, 30.0),  # 1: 30 m ahead, in its tokens already
         (290.0, LANE_WIDTH, 0.0, 11.0),  # 2: 90 m ahead in the next lane: added
         (280.0, 20.0, 0.0, 11.0),  # 3: 20 m aside: not
-        (115.0, -LANE_WIDTH, 0.0, 36.0),  # 4: 85 m behind, faster: added
+        (115.0, -LANE_WIDTH, 0.0, 45.0),  # 4: 85 m behind, 15 m/s faster: added
         (120.0, LANE_WIDTH, 0.0, 20.0),  # 5: 80 m behind, slower: not
         (270.0, 0.0, np.pi, 30.0),  # 6: oncoming: not
-        (330.0, 0.0, 0.0, 30.0),  # 7: 130 m ahead, beyond the radius: not
-        (260.0, -LANE_WIDTH, 0.0, 25.0),  # 8: 60 m ahead: added, nearest first
+        (330.0, 0.0, 0.0, 11.0),  # 7: 130 m ahead, beyond the radius: not
+        (260.0, -LANE_WIDTH, 0.0, 15.0),  # 8: 60 m ahead: added, nearest first
+        (255.0, LANE_WIDTH, 0.0, 25.0),  # 9: 55 m ahead, only 5 m/s slower: not
+        (125.0, 0.0, 0.0, 35.0),  # 10: 75 m behind, only 5 m/s faster: not
     ])
     assert set(ts.agent_index[0][ts.agent_mask[0]]) == {0, 1}
     idx, mask = far_boxes(world, np.array([0]), ts.agent_index)
