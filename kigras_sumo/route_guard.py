@@ -84,12 +84,16 @@ def _open_ends(ts: TokenSet) -> np.ndarray:
     stops (the tokens' pieces run out, or the route ends)."""
     b, m, v, _ = ts.map_vectors.shape
     valid = ts.vector_mask  # (B, M, V), a prefix of each piece
-    last = valid & ~np.concatenate([valid[..., 1:], np.zeros_like(valid[..., :1])], -1)
-    end = (ts.map_vectors[..., 2:] * last[..., None]).sum(-2)  # (B, M, 2) each piece's end
-    route = ts.map_on_route & (ts.map_type == MapType.LANE_CENTRE) & valid[..., 0]
-    gap = np.linalg.norm(end[:, :, None] - ts.map_vectors[:, None, :, 0, :2], axis=-1)
-    continued = ((gap < 0.5) & route[:, None, :]).any(-1)  # (B, M)
-    return (last & ~continued[..., None]).reshape(b, m * v)
+    route = ts.map_on_route & (ts.map_type == MapType.LANE_CENTRE) & valid[..., 0]  # (B, M)
+    n = np.maximum(valid.sum(-1), 1) - 1  # each piece's last vector
+    end = np.take_along_axis(ts.map_vectors, n[..., None, None], 2)[:, :, 0, 2:]  # (B, M, 2)
+    start = np.where(route[..., None], ts.map_vectors[:, :, 0, :2], np.inf)  # (B, M, 2)
+    dx = end[:, :, None, 0] - start[:, None, :, 0]  # (B, M, M): piece i's end − j's start
+    dy = end[:, :, None, 1] - start[:, None, :, 1]
+    continued = (dx * dx + dy * dy < 0.25).any(-1)  # another route piece begins there
+    last = np.zeros((b, m, v), bool)
+    np.put_along_axis(last, n[..., None], (route & ~continued)[..., None], 2)
+    return last.reshape(b, m * v)
 
 
 def arc_checkpoints(speed: np.ndarray, half_length: np.ndarray, yaw_rates: np.ndarray,
@@ -148,24 +152,37 @@ def _violation(ts: TokenSet, yaw_rates: np.ndarray, margin_m: float, heading_deg
     across = p @ torch.stack([uy, -ux, -(ax * uy - ay * ux)], 1)
     past = along - along.clamp(min=torch.zeros_like(length)[:, None], max=length[:, None])
     dist2 = past.mul_(past).addcmul_(across, across)  # past either end, and across
-    # in line with a lane past where its known pieces stop: on the route, as far as the
-    # tokens tell (traced on the freeway, seed 24, 290.5 s: every lane's pieces stopped at
-    # 42 m; straight on, the front bumper's checkpoint at 1.5 s lay 1.9 m past its lane's
-    # last end — within the coverage below, set by a lane 16 m aside —, route keeping
-    # removed straight on and left only a steer into the next lane, behind a car 13 m/s
-    # slower; it hit it)
-    dist2.masked_fill_(open_end[:, None] & (along > length[:, None])
-                       & (across.abs() <= margin_m), 0.0)
     h = heads.reshape(b, j * k, 1)  # same direction: cos(heading − segment's) ≥ cos(limit)
     cos = torch.cat([torch.cos(h), torch.sin(h)], -1) @ torch.stack([ux, uy], 1)
     match = (cos >= math.cos(math.radians(heading_deg))).logical_and_(mask[:, None])
     worst = (torch.where(match, dist2, NO_MATCH ** 2).amin(-1).sqrt() - margin_m).clamp_min(0.0)
+    worst = worst.masked_fill(_past_open_end(along, across, length, match, open_end,
+                                             margin_m), 0.0)
     ends = torch.cat([start, start + direction], 1)  # (B, 2S, 2)
     ahead = torch.cat([mask, mask], 1) & (ends[..., 0] > 0.0)  # the route known ahead:
     coverage = torch.where(ahead, ends.norm(dim=-1), torch.zeros_like(ends[..., 0])).amax(1)
     beyond = points.reshape(b, j * k, 2).norm(dim=-1) > coverage[:, None]  # the route's end
     worst = torch.where(beyond, torch.zeros_like(worst), worst)
     return worst.reshape(b, j, k).amax(-1), mask.any(1)
+
+
+def _past_open_end(along: torch.Tensor, across: torch.Tensor, length: torch.Tensor,
+                   match: torch.Tensor, open_end: torch.Tensor, margin_m: float
+                   ) -> torch.Tensor:
+    """(B, P) bool: checkpoints in line with a lane (within ``margin_m`` across a segment
+    it matches, ``along``, ``across``, ``match`` (B, P, S)) past the end of a segment where
+    its known pieces stop (``open_end`` (B, S), ``length`` (B, S)) — on the route, as far
+    as the tokens tell. Traced on the freeway (seed 24, 290.5 s): every lane's pieces
+    stopped at 42 m; straight on, the front bumper's checkpoint at 1.5 s lay 1.9 m past its
+    lane's last end — within the coverage, set by a lane 16 m aside —, route keeping
+    removed straight on and left only a steer into the next lane, behind a car 13 m/s
+    slower; it hit it. Computed on the open ends only (a few per target)."""
+    n = max(int(open_end.sum(1).max()), 1)
+    cols = torch.argsort(open_end.to(torch.int8), dim=1, descending=True, stable=True)[:, :n]
+    pick = lambda x: torch.gather(x, 2, cols[:, None].expand(-1, x.shape[1], -1))  # noqa: E731
+    inside = ((pick(along) > torch.gather(length, 1, cols)[:, None])
+              & (pick(across).abs() <= margin_m) & pick(match))
+    return (inside & torch.gather(open_end, 1, cols)[:, None]).any(-1)
 
 
 def off_route(ts: TokenSet, yaw_rates: np.ndarray, margin_m: float, heading_deg: float,
