@@ -15,9 +15,10 @@ So the guard, not the model (its tokens stay as in training), reads a wider set:
 token set's boxes and up to FAR_COUNT more — the nearest (by how far ahead or behind)
 within FAR_RADIUS_M of the target, at most FAR_BAND_M sideways, heading within
 SAME_WAY_DEG of its heading, ahead of it and FAR_DV slower or behind it and FAR_DV
-faster, that are not among its tokens — encoded by the tokens' own :func:`~kigras_sumo.tokens.agent_tokens`,
-so every rule reads them like any other box: the safe speed behind one angled into the
-corridor, the gap acceptance of a lane change ahead and behind.
+faster, that are not among its tokens — encoded by the tokens' own
+:func:`~kigras_sumo.tokens.agent_tokens`, so every rule reads them like any other box:
+the safe speed behind one angled into the corridor, the gap acceptance of a lane change
+ahead and behind.
 """
 
 from __future__ import annotations

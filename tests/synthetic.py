@@ -41,3 +41,21 @@ def on_grid_tracks(rng: np.random.Generator, num_agents: int, num_tokens: int,
         length=np.full(num_agents, 4.5), width=np.full(num_agents, 1.8),
         agent_type=np.full(num_agents, AgentType.VEHICLE, np.int8), valid=valid, dt=DT_LOG)
     return tracks, tokens
+
+
+def three_lane_scene(cars: list[tuple[float, float, float, float]]):
+    """World and tokens of car 0 on the straight three-lane road of the car-following
+    scenes (lane centres y = −3.7, 0, 3.7); ``cars``: (x, y, heading rad, speed m/s) box
+    centres, 4.5 × 1.8 m; all lanes on its route."""
+    from kigras_sumo.data.carfollowing import FollowingPair, pair_scene
+    from kigras_sumo.tokens import StaticMap, WorldState, build_tokens
+
+    scene = pair_scene(FollowingPair("p", np.zeros(3), np.zeros(3), np.full(3, 500.0),
+                                     np.zeros(3), 4.5, 1.8, 4.5, 1.8))
+    a = np.array(cars, dtype=np.float64)
+    n = len(a)
+    world = WorldState(xy=a[:, :2], yaw=a[:, 2], speed=a[:, 3], length=np.full(n, 4.5),
+                       width=np.full(n, 1.8), agent_type=np.full(n, AgentType.VEHICLE, np.int8),
+                       valid=np.ones(n, bool))
+    return world, build_tokens(world, np.array([0]), StaticMap.build(scene.roadmap),
+                               scene.signals[:, 0], np.ones((1, 3), bool))

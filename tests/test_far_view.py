@@ -2,33 +2,21 @@
 steering rule's gap acceptance reads them."""
 
 import numpy as np
+from synthetic import three_lane_scene
 
 from kigras_sumo.actions import ActionVocab
-from kigras_sumo.data.carfollowing import LANE_WIDTH, FollowingPair, pair_scene
+from kigras_sumo.data.carfollowing import LANE_WIDTH
 from kigras_sumo.far_view import far_boxes, with_far
 from kigras_sumo.guard import GuardConfig
 from kigras_sumo.side_guard import steering_conflicts
-from kigras_sumo.tokens import StaticMap, WorldState, build_tokens
-from kigras_sumo.types import AgentType
 
 W = ActionVocab().yaw_rate_values
 STRAIGHT = int(np.abs(W).argmin())
 MARGIN = GuardConfig().steer_margin_m
 
 
-def _scene(cars: list[tuple[float, float, float, float]]):
-    """World and tokens of car 0 on the straight three-lane road (lane centres y = −3.7,
-    0, 3.7); ``cars``: (x, y, heading rad, speed m/s) box centres, 4.5 × 1.8 m."""
-    scene = pair_scene(FollowingPair("p", np.zeros(3), np.zeros(3), np.full(3, 500.0),
-                                     np.zeros(3), 4.5, 1.8, 4.5, 1.8))
-    a = np.array(cars, dtype=np.float64)
-    n = len(a)
-    world = WorldState(xy=a[:, :2], yaw=a[:, 2], speed=a[:, 3], length=np.full(n, 4.5),
-                       width=np.full(n, 1.8), agent_type=np.full(n, AgentType.VEHICLE, np.int8),
-                       valid=np.ones(n, bool))
-    ts = build_tokens(world, np.array([0]), StaticMap.build(scene.roadmap),
-                      scene.signals[:, 0], np.ones((1, 3), bool))
-    return world, ts
+def _scene(cars):
+    return three_lane_scene(cars)
 
 
 def test_it_adds_the_much_slower_boxes_ahead_and_much_faster_behind_beyond_the_tokens():

@@ -7,6 +7,7 @@ from dataclasses import replace
 import numpy as np
 import pytest
 import torch
+from synthetic import three_lane_scene
 
 from kigras_sumo.actions import ActionVocab
 from kigras_sumo.data.carfollowing import LANE_WIDTH, FollowingPair, pair_scene
@@ -23,17 +24,8 @@ STRAIGHT = int(np.abs(W).argmin())
 
 
 def _tokens(cars: list[tuple[float, float, float, float]]):
-    """Tokens of car 0 on the straight three-lane road (lane centres y = −3.7, 0, 3.7);
-    ``cars``: (x, y, heading rad, speed m/s) box centres, 4.5 × 1.8 m; all lanes on route."""
-    scene = pair_scene(FollowingPair("p", np.zeros(3), np.zeros(3), np.full(3, 500.0),
-                                     np.zeros(3), 4.5, 1.8, 4.5, 1.8))
-    a = np.array(cars, dtype=np.float64)
-    n = len(a)
-    world = WorldState(xy=a[:, :2], yaw=a[:, 2], speed=a[:, 3], length=np.full(n, 4.5),
-                       width=np.full(n, 1.8), agent_type=np.full(n, AgentType.VEHICLE, np.int8),
-                       valid=np.ones(n, bool))
-    return build_tokens(world, np.array([0]), StaticMap.build(scene.roadmap),
-                        scene.signals[:, 0], np.ones((1, 3), bool))
+    """Tokens of car 0 on the straight three-lane road (:func:`synthetic.three_lane_scene`)."""
+    return three_lane_scene(cars)[1]
 
 
 def _conflicts(cars) -> np.ndarray:

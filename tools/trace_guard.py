@@ -13,9 +13,10 @@ set; each as the smallest, the largest and how many, rad/s), those every rule to
 left (``open``; the first look's) and the accelerations (``accel_open``, m/s²), the
 leader in its tokens and SUMO's along its lanes (``leader``, ``sumo_leader``: gap m,
 speed m/s), the steering rule's conflict count per yaw rate within ±0.5 rad/s
-(``side_counts``) and which rules alone remove each of them (``removed_by``: F the fence,
-R route keeping, S steering clear, . none), the boxes near it in its frame (x ahead, y left, m; heading deg;
-speed m/s; within 40 m ahead or behind and 5 m beside), the second look
+(``side_counts``) and which rules alone remove each of them (``removed_by``: F the
+fence, R route keeping, S steering clear, . none), the boxes near it in its frame (x
+ahead, y left, m; heading deg; speed m/s; within 40 m ahead or behind and 5 m beside),
+the second look
 (``first_action`` drawn at the first; ``looked``: a learned neighbour's plan differed;
 ``redrawn``; the learned boxes with their planned velocity ahead and left, ``plans``)
 and the action it drove (``action``: a m/s², yaw rate rad/s). Read it beside a collision
