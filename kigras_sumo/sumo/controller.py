@@ -282,10 +282,12 @@ class KigrasController:
         leaders = sumo_leaders(self.sim, vids, world, index, steps, self.guard.decel,
                                (self._links, self._leads_to))
         widths = [self.driven[v].width for v in vids]
-        fence = (blind_sides(self.sim, vids, widths,
-                             carriageway_fence(self.sim, vids, widths, self._carriage),
-                             set(self.driven), speed_lookup(world, index), self._lane_widths)
+        fence = (carriageway_fence(self.sim, vids, widths, self._carriage)
                  if self.guard.lane_fence else None)
+        if fence is not None and self.guard.blind_side_s:
+            fence = blind_sides(self.sim, vids, widths, fence, set(self.driven),
+                                speed_lookup(world, index), self._lane_widths,
+                                self.guard.blind_side_s)
         return first_look(ts, self.guard, self.vocab, leaders, fence), leaders, fence
 
     def _move(self) -> None:
