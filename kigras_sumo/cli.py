@@ -252,6 +252,10 @@ def _add_run(sub: argparse._SubParsersAction) -> None:
                    help="with --junctions sumo, SUMO also drives the last M m (plus the "
                         "junction handoff distance) before a fork, where lanes part for "
                         "different edges: a freeway diverge (default 100; 0: the model)")
+    p.add_argument("--no-shadow", action="store_true",
+                   help="SUMO's cars do not brake for learned ones that reach into their "
+                        "lane from the next (SUMO gives a moved car no shadow lane; by "
+                        "default the plugin holds them at their follow speed)")
     p.add_argument("--out", type=Path, default=Path("out/run_sumo"))
     p.set_defaults(run=_run_run)
 
@@ -270,6 +274,7 @@ def _run_run(args: argparse.Namespace) -> int:
             fraction=args.takeover if args.takeover is not None else 0.0,
             vtypes=tuple(v for v in (args.vtypes or "").split(",") if v), ids=args.ids,
             seed=args.seed, junctions=getattr(args, "junctions", "sumo"),
+            shadow=not getattr(args, "no_shadow", False),
             **({} if getattr(args, "fork_m", None) is None else {"fork_m": args.fork_m}))
     except ValueError as e:
         raise DataError("--takeover", str(e)) from None

@@ -37,6 +37,38 @@ def sumo_on(network: str, *extra: str):
         sim.close()
 
 
+def follower_sees(offset_m: float, remote: bool, each_step=None) -> tuple[bool, float]:
+    """A car 100 m behind, in the next lane at 25 m/s, and one ahead in lane 0 at 15 m/s
+    placed ``offset_m`` left of its lane's centre — by ``moveToXY`` (``remote``) or by
+    SUMO's own sublane model — for 7.5 s (both still on the first edge): whether the
+    follower ever has it as its leader, and the follower's speed at the end (m/s).
+    ``each_step(sim)``, if given, runs after each move, before the step."""
+    with sumo_on("freeway", "--lateral-resolution", "0.8") as (sim, _):
+        sim.route.add("r", ["AB", "BC", "CD"])
+        sim.vehicle.add("ahead", "r", departLane="0", departPos="600", departSpeed="15")
+        sim.vehicle.add("behind", "r", departLane="1", departPos="500", departSpeed="25")
+        sim.simulationStep()
+        sim.vehicle.setSpeedMode("ahead", 0)
+        sim.vehicle.setLaneChangeMode("ahead", 0)
+        sim.vehicle.setSpeed("ahead", 15.0)
+        sim.vehicle.setLaneChangeMode("behind", 0)
+        x, y = sim.vehicle.getPosition("ahead")
+        seen = False
+        for step in range(75):
+            if remote:
+                x += 1.5
+                sim.vehicle.moveToXY("ahead", "", -1, x, y + offset_m, 90.0, keepRoute=2)
+            elif step < 30:
+                lateral = sim.vehicle.getLateralLanePosition("ahead")
+                sim.vehicle.changeSublane("ahead", offset_m - lateral)
+            if each_step is not None:
+                each_step(sim)
+            sim.simulationStep()
+            leader = sim.vehicle.getLeader("behind", 100.0)
+            seen |= leader is not None and leader[0] == "ahead"
+        return seen, sim.vehicle.getSpeed("behind")
+
+
 def fixed_policy(logit) -> KigrasModel:
     """A tiny model whose logits ignore the scene: ``logit(u)`` of the (A, 2) continuous
     actions u (acceleration, yaw rate), through the head's bias."""

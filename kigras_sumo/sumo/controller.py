@@ -45,6 +45,7 @@ from kigras_sumo.sumo.handback import (
 )
 from kigras_sumo.sumo.handoff import conflict_ahead, handoff_distance, may_take_over
 from kigras_sumo.sumo.listener import add_listener
+from kigras_sumo.sumo.shadow import follow_caps, hold_caps, reaching_sides
 from kigras_sumo.sumo.takeover import Counters, Driven, TakeoverConfig
 from kigras_sumo.sumo.world import read_agents, read_signals, route_mask, speed_lookup
 from kigras_sumo.tokens import StaticMap, build_tokens
@@ -96,7 +97,7 @@ class KigrasController:
         self._leads_to: dict = {}  # lane → the edges it leads to, read once
         self._handoff: dict = {"leads_to": self._leads_to, "links": self._links}
         self._carriage: dict = {}  # lane, vehicle class → the carriageway around it
-        self._lane_widths: dict = {}  # lane → its width (m), for blind_sides
+        self._lane_widths: dict = {}  # lane → its width (m): blind_sides, the shadow
         self._lane_row = {lane: i for i, lane in enumerate(net.roadmap.lane_ids)}
 
     # -- the step listener ------------------------------------------------------------
@@ -140,6 +141,18 @@ class KigrasController:
             if _on_grid(now):
                 self._record_history(live, index)
         self._advance(live, index, now, dt)
+        if live is not None and self.driven and self.takeover.shadow:
+            self._shadow(max(dt, DT_MODEL))
+
+    def _shadow(self, hold_s: float) -> None:
+        """SUMO's followers behind learned cars that reach into their lane: held at their
+        follow speed for ``hold_s`` (:mod:`kigras_sumo.sumo.shadow`)."""
+        vids = list(self.driven)
+        sides = reaching_sides(self.sim, vids, [self.driven[v].width for v in vids],
+                               self._lane_widths)
+        caps = follow_caps(self.sim, sides, lambda v: float(self.driven[v].state[3]),
+                           set(self.driven))
+        self.counters.shadow_holds += hold_caps(self.sim, caps, hold_s)
 
     # -- selection, history and takeover ----------------------------------------------
     def _wants(self, vid: str) -> bool:

@@ -34,6 +34,8 @@ class TakeoverConfig:
     strategic_m: float = 0.0  # > 0: a lane k ≥ 2 changes from the route's best lanes is off
     # the route within k · this many m of its end (world.strategic_off); off by default:
     # 150 m measured mixed on the freeway (docs/benchmarks.md, eighth session)
+    shadow: bool = True  # SUMO's followers brake for learned cars reaching into their lane
+    # (sumo/shadow.py: SUMO gives a moved car no shadow lane)
 
     def __post_init__(self) -> None:
         if not 0.0 <= self.fraction <= 1.0 or self.history_s < DT_MODEL or self.capacity < 1:
@@ -82,6 +84,7 @@ class Counters:
     guarded: int = 0  # decisions where the guard removed ≥ 1 % of the model's probability
     second_looks: int = 0  # decisions looked at again with the neighbours' plans …
     redrawn: int = 0  # … and drawn again (kigras_sumo.joint_guard)
+    shadow_holds: int = 0  # SUMO followers held behind a learned car reaching into their lane
     route_m: dict = field(default_factory=dict)
 
     def count_guard(self, draw) -> None:
