@@ -36,13 +36,7 @@ from kigras_sumo.parallel import beside_map
 from kigras_sumo.rollout import token_batch
 from kigras_sumo.sampling import SamplingConfig, sample
 from kigras_sumo.sumo.guard_inputs import blind_sides, carriageway_fence, sumo_leaders
-from kigras_sumo.sumo.handback import (
-    ROUTE_RETRIES,
-    put_back,
-    release_cause,
-    restore_route,
-    retry_routes,
-)
+from kigras_sumo.sumo.handback import hand_back, release_cause, retry_routes
 from kigras_sumo.sumo.handoff import conflict_ahead, handoff_distance, may_take_over
 from kigras_sumo.sumo.listener import add_listener
 from kigras_sumo.sumo.shadow import follow_caps, hold_caps, reaching_sides
@@ -201,16 +195,9 @@ class KigrasController:
         guess = np.array([(b[3] - a[3]) / DT_MODEL,
                           math.remainder(b[2] - a[2], 2 * math.pi) / DT_MODEL])
         self.prev[slot] = int(self.vocab.encode(guess))
-        self.driven[vid] = Driven(slot, state, np.zeros(2), tuple(sim.vehicle.getRoute(vid)),
-                                   max(sim.vehicle.getRouteIndex(vid), 0),
-                                   float(live.world.length[index[vid]]),
-                                   float(live.world.width[index[vid]]),
-                                   sim.vehicle.getSpeedMode(vid),
-                                   sim.vehicle.getLaneChangeMode(vid),
-                                   sim.vehicle.getSpeedFactor(vid))
-        sim.vehicle.setSpeedMode(vid, 0)
-        sim.vehicle.setLaneChangeMode(vid, 0)
-        sim.vehicle.setSpeedFactor(vid, self.takeover.speed_factor)
+        w, i = live.world, index[vid]
+        self.driven[vid] = Driven.take(sim, vid, slot, state, float(w.length[i]),
+                                       float(w.width[i]), self.takeover.speed_factor)
         self.paused.pop(vid, None)
         self.counters.takeovers += 1
         if vid not in self.counters.route_m:
@@ -347,7 +334,7 @@ class KigrasController:
     def hand_off(self, vid: str) -> None:
         """Hand ``vid`` to SUMO for a junction crossing, to be taken over behind it."""
         car = self.driven[vid]
-        self._restore(vid, car, "junction")
+        hand_back(self.sim, vid, car, "junction", self._reroutes)
         try:
             self.sim.vehicle.setPreviousSpeed(vid, float(max(car.state[3], 0.0)))
         except Exception:  # noqa: BLE001 - the vehicle may be gone already
@@ -362,25 +349,8 @@ class KigrasController:
         car = self.driven.get(vid)
         if car is None:
             return
-        self._restore(vid, car, cause)
+        hand_back(self.sim, vid, car, cause, self._reroutes)
         self._forget(vid, cause)
-
-    def _restore(self, vid: str, car: Driven, cause: str) -> None:
-        try:
-            if cause in ("offroad", "lost_lane"):
-                restored = put_back(self.sim, vid, car.state, car.route)
-            else:
-                restored = restore_route(self.sim, vid, car.route)
-            if not restored:  # on a junction's internal lane: once SUMO has moved it on
-                self._reroutes[vid] = [car.route, ROUTE_RETRIES]
-        except Exception:  # noqa: BLE001 - e.g. destination unreachable: keep SUMO's route
-            pass
-        try:
-            self.sim.vehicle.setSpeedMode(vid, car.speed_mode)
-            self.sim.vehicle.setLaneChangeMode(vid, car.lane_change_mode)
-            self.sim.vehicle.setSpeedFactor(vid, car.speed_factor)
-        except Exception:  # noqa: BLE001 - the vehicle may be gone already
-            pass
 
     def _forget(self, vid: str, cause: str) -> None:
         car = self.driven.pop(vid)

@@ -88,3 +88,26 @@ def put_back(sim, vid: str, state: np.ndarray, route: tuple[str, ...]) -> bool:
                          float(yaw_to_sumo_angle(state[2])), keepRoute=1)
     sim.vehicle.setPreviousSpeed(vid, float(max(state[3], 0.0)))
     return restored
+
+
+def hand_back(sim, vid: str, car, cause: str, reroutes: dict[str, list]) -> None:
+    """Give ``vid`` (a :class:`~kigras_sumo.sumo.takeover.Driven`) back to SUMO: its
+    demand's route (put back on the road first after ``offroad`` or ``lost_lane``; on a
+    junction's internal lane the route goes into ``reroutes``, retried by
+    :func:`retry_routes`), its speed and lane-change modes and its speed factor. Never
+    raises: a vehicle gone meanwhile needs nothing."""
+    try:
+        if cause in ("offroad", "lost_lane"):
+            restored = put_back(sim, vid, car.state, car.route)
+        else:
+            restored = restore_route(sim, vid, car.route)
+        if not restored:  # on a junction's internal lane: once SUMO has moved it on
+            reroutes[vid] = [car.route, ROUTE_RETRIES]
+    except Exception:  # noqa: BLE001 - e.g. destination unreachable: keep SUMO's route
+        pass
+    try:
+        sim.vehicle.setSpeedMode(vid, car.speed_mode)
+        sim.vehicle.setLaneChangeMode(vid, car.lane_change_mode)
+        sim.vehicle.setSpeedFactor(vid, car.speed_factor)
+    except Exception:  # noqa: BLE001 - the vehicle may be gone already
+        pass

@@ -64,6 +64,21 @@ class Driven:
     speed_factor: float
     lanes: tuple | None = None  # (route index, lane rows of the rest of the route)
 
+    @classmethod
+    def take(cls, sim, vid: str, slot: int, state: np.ndarray, length: float, width: float,
+             speed_factor: float) -> Driven:
+        """Take ``vid`` over in SUMO (speed mode 0, lane-change mode 0, its speed factor
+        set to ``speed_factor``) into cache ``slot`` at CTRA ``state`` (x, y, yaw, speed),
+        its box ``length`` × ``width`` m; what a release restores is read first."""
+        car = cls(slot, state, np.zeros(2), tuple(sim.vehicle.getRoute(vid)),
+                  max(sim.vehicle.getRouteIndex(vid), 0), length, width,
+                  sim.vehicle.getSpeedMode(vid), sim.vehicle.getLaneChangeMode(vid),
+                  sim.vehicle.getSpeedFactor(vid))
+        sim.vehicle.setSpeedMode(vid, 0)
+        sim.vehicle.setLaneChangeMode(vid, 0)
+        sim.vehicle.setSpeedFactor(vid, speed_factor)
+        return car
+
     @property
     def route_step(self) -> tuple[str, str] | None:
         """The current edge of its route and the next (None on the last)."""
