@@ -37,11 +37,12 @@ def sumo_on(network: str, *extra: str):
         sim.close()
 
 
-def follower_sees(offset_m: float, remote: bool, each_step=None) -> tuple[bool, float]:
+def follower_sees(offset_m, remote: bool, each_step=None, steps: int = 75) -> tuple[bool, float]:
     """A car 100 m behind, in the next lane at 25 m/s, and one ahead in lane 0 at 15 m/s
     placed ``offset_m`` left of its lane's centre — by ``moveToXY`` (``remote``) or by
-    SUMO's own sublane model — for 7.5 s (both still on the first edge): whether the
-    follower ever has it as its leader, and the follower's speed at the end (m/s).
+    SUMO's own sublane model — for ``steps`` × 0.1 s (at 75 both still on the first
+    edge): whether the follower ever has it as its leader, and the follower's speed at the
+    end (m/s). ``offset_m`` may be a function of the step (moved cars only);
     ``each_step(sim)``, if given, runs after each move, before the step."""
     with sumo_on("freeway", "--lateral-resolution", "0.8") as (sim, _):
         sim.route.add("r", ["AB", "BC", "CD"])
@@ -54,10 +55,11 @@ def follower_sees(offset_m: float, remote: bool, each_step=None) -> tuple[bool, 
         sim.vehicle.setLaneChangeMode("behind", 0)
         x, y = sim.vehicle.getPosition("ahead")
         seen = False
-        for step in range(75):
+        for step in range(steps):
             if remote:
                 x += 1.5
-                sim.vehicle.moveToXY("ahead", "", -1, x, y + offset_m, 90.0, keepRoute=2)
+                lateral = offset_m(step) if callable(offset_m) else offset_m
+                sim.vehicle.moveToXY("ahead", "", -1, x, y + lateral, 90.0, keepRoute=2)
             elif step < 30:
                 lateral = sim.vehicle.getLateralLanePosition("ahead")
                 sim.vehicle.changeSublane("ahead", offset_m - lateral)

@@ -33,6 +33,16 @@ def test_a_sumo_follower_brakes_for_a_moved_car_reaching_into_its_lane():
     assert any(caps.get("behind", 99.0) < 25.0 for _, caps in log)
 
 
+def test_the_follower_is_let_go_once_the_car_is_back_in_its_lane():
+    # 4 s over the line, then back on its lane's centre: slowDown holds only until the
+    # next decision, and the follower speeds up again (24.6 m/s at 4 s, 27.3 m/s at 10 s)
+    log: list = []
+    _, speed = follower_sees(lambda step: 1.4 if step < 40 else 0.0, remote=True,
+                             each_step=_shadow_each_decision({"ahead"}, log), steps=100)
+    assert any(caps for _, caps in log[:8]) and not any(caps for _, caps in log[9:])
+    assert speed > 27.0
+
+
 def test_a_car_inside_its_lane_casts_no_shadow():
     # 0.4 m off centre: its side 0.5 m inside the line, more than the 0.2-m margin
     log: list = []
