@@ -9,7 +9,8 @@ On ``bench_cosim.py``'s city (the same cached network, demand, warm-up and attac
 the guard's wider view (``with_far``), the segment where the fusion and the guard's
 first look run side by side (``beside_map``),
 the first look on its own thread, SUMO's leaders and fence, the KV cache, the draw and
-its second look; and per step the release checks, the moves, the CTRA integration. What
+its second look; and per step the release checks, the moves, the CTRA integration
+(per decision instant, the shadow: ``sumo/shadow.py``). What
 the listener does not cover is SUMO's own step (``sumo_and_rest_s``). A sampling profiler
 misreads this process (its threads trade the GIL; ``libsumo.simulationStep`` holds it):
 time it from inside, as here.
@@ -42,7 +43,8 @@ MODULE_PARTS = ("read_agents", "route_mask", "read_signals", "build_tokens", "to
 CONTROLLER_PARTS = {"_decide": "decide", "_first_look": "first_look_with_its_inputs",
                     "_release_checks": "release_checks", "_paused_checks": "paused_checks",
                     "_select_new": "select_new", "_move": "move", "_integrate": "integrate",
-                    "_take_over": "take_over", "_record_history": "record_history"}
+                    "_take_over": "take_over", "_record_history": "record_history",
+                    "_shadow": "shadow"}
 
 
 def timed(fn, key: str, totals: dict):
