@@ -80,10 +80,6 @@ class GuardConfig:
     cut_in_s: float = 1.0  # a box moving into the corridor within this is a leader (0: off)
     second_look: bool = True  # learned neighbours by their chosen actions (joint_guard)
     far_view_m: float = 120.0  # SUMO: boxes ahead beyond the tokens to this (far_view; 0 off)
-    blind_side_s: float = 0.0  # SUMO: the fence at the lane line before a SUMO car closing
-    # behind in the next lane that reaches us within this (guard_inputs.blind_sides; 0 off:
-    # at 3 s the freeway's seed-20 hour had 56 collisions against 1–4 — over the line, the
-    # fence's least-violating yaw rates are sharp turns, and cars swerved 10–18°)
 
     def __post_init__(self) -> None:
         if not (self.decel > 0 and self.reaction_s > 0 and self.min_gap >= 0
@@ -97,13 +93,12 @@ class GuardConfig:
                 and self.restart_below >= 0 and self.restart_clear > 0
                 and self.min_turn_radius_m >= 0 and self.keep_up_accel >= 0
                 and self.keep_up_margin > 0 and self.keep_up_below >= 0
-                and self.cut_in_s >= 0 and self.far_view_m >= 0
-                and self.blind_side_s >= 0):
+                and self.cut_in_s >= 0 and self.far_view_m >= 0):
             raise ValueError("GuardConfig: route_margin_m > 0, 0 < route_heading_deg ≤ 180, "
                              f"route_horizon_s ≥ {DT_MODEL}, route_tolerance_m ≥ 0, curve_* > 0, "
                              "restart_below ≥ 0, restart_clear > 0, min_turn_radius_m ≥ 0, "
                              "keep_up_accel ≥ 0, keep_up_margin > 0, keep_up_below ≥ 0, "
-                             "cut_in_s ≥ 0, far_view_m ≥ 0, blind_side_s ≥ 0")
+                             "cut_in_s ≥ 0, far_view_m ≥ 0")
 
 
 BLOCK_ROWS = 64  # targets per pass: the rules' (block, yaw rates, boxes or segments, steps)

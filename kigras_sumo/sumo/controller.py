@@ -35,13 +35,13 @@ from kigras_sumo.kvcache import TemporalCache
 from kigras_sumo.parallel import beside_map
 from kigras_sumo.rollout import token_batch
 from kigras_sumo.sampling import SamplingConfig, sample
-from kigras_sumo.sumo.guard_inputs import blind_sides, carriageway_fence, sumo_leaders
+from kigras_sumo.sumo.guard_inputs import carriageway_fence, sumo_leaders
 from kigras_sumo.sumo.handback import hand_back, release_cause, retry_routes
 from kigras_sumo.sumo.handoff import conflict_ahead, handoff_distance, may_take_over
 from kigras_sumo.sumo.listener import add_listener
 from kigras_sumo.sumo.shadow import follow_caps, hold_caps, reaching_sides
 from kigras_sumo.sumo.takeover import Counters, Driven, TakeoverConfig
-from kigras_sumo.sumo.world import read_agents, read_signals, route_mask, speed_lookup
+from kigras_sumo.sumo.world import read_agents, read_signals, route_mask
 from kigras_sumo.tokens import StaticMap, build_tokens
 
 # How far (m) SUMO looks for a lane to put a moved vehicle on. moveToXY scores every lane
@@ -91,7 +91,7 @@ class KigrasController:
         self._leads_to: dict = {}  # lane → the edges it leads to, read once
         self._handoff: dict = {"leads_to": self._leads_to, "links": self._links}
         self._carriage: dict = {}  # lane, vehicle class → the carriageway around it
-        self._lane_widths: dict = {}  # lane → its width (m): blind_sides, the shadow
+        self._lane_widths: dict = {}  # lane → its width (m), for the shadow
         self._lane_row = {lane: i for i, lane in enumerate(net.roadmap.lane_ids)}
 
     # -- the step listener ------------------------------------------------------------
@@ -276,18 +276,14 @@ class KigrasController:
     def _first_look(self, ts, vids: list[str], world, index: dict[str, int]):
         """The guard's first look (:func:`~kigras_sumo.joint_guard.first_look`) with what
         it learns from SUMO beyond the tokens (:mod:`guard_inputs`): leaders along the
-        lanes and the lines to stop at, the carriageway's edges and the lane lines SUMO's
-        followers cannot see over; returns the look, the leaders and the fence."""
+        lanes and the lines to stop at, the carriageway's edges; returns the look, the
+        leaders and the fence."""
         steps = [self.driven[v].route_step for v in vids] if self.takeover.lane_end_s else None
         leaders = sumo_leaders(self.sim, vids, world, index, steps, self.guard.decel,
                                (self._links, self._leads_to))
         widths = [self.driven[v].width for v in vids]
         fence = (carriageway_fence(self.sim, vids, widths, self._carriage)
                  if self.guard.lane_fence else None)
-        if fence is not None and self.guard.blind_side_s:
-            fence = blind_sides(self.sim, vids, widths, fence, set(self.driven),
-                                speed_lookup(world, index), self._lane_widths,
-                                self.guard.blind_side_s)
         return first_look(ts, self.guard, self.vocab, leaders, fence), leaders, fence
 
     def _move(self) -> None:
