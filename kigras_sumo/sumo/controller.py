@@ -86,12 +86,11 @@ class KigrasController:
         self._detached = False
         self.dropped = False  # SUMO has let go of the listener
         self._static: dict = {}  # vehicle id → length, width, type (read once)
-        self._lane_width: dict[str, float] = {}
+        self._lane_width: dict[str, float] = {}  # lane → its width (m), read once
         self._links: dict = {}  # junction connections and their foes, read once
         self._leads_to: dict = {}  # lane → the edges it leads to, read once
         self._handoff: dict = {"leads_to": self._leads_to, "links": self._links}
         self._carriage: dict = {}  # lane, vehicle class → the carriageway around it
-        self._lane_widths: dict = {}  # lane → its width (m), for the shadow
         self._lane_row = {lane: i for i, lane in enumerate(net.roadmap.lane_ids)}
 
     # -- the step listener ------------------------------------------------------------
@@ -143,7 +142,7 @@ class KigrasController:
         follow speed for ``hold_s`` (:mod:`kigras_sumo.sumo.shadow`)."""
         vids = list(self.driven)
         sides = reaching_sides(self.sim, vids, [self.driven[v].width for v in vids],
-                               self._lane_widths)
+                               self._lane_width)
         caps = follow_caps(self.sim, sides, lambda v: float(self.driven[v].state[3]),
                            set(self.driven))
         self.counters.shadow_holds += hold_caps(self.sim, caps, hold_s)

@@ -21,6 +21,8 @@ from __future__ import annotations
 
 from collections.abc import Callable
 
+from kigras_sumo.sumo.world import lane_reach
+
 SHADOW_MARGIN_M = 0.2  # the box within this of a lane line counts as reaching over it (the
 # front bumper's lateral place is SUMO's; a car at 2.3° to its lane has its rear corner
 # this much further out on a 5-m car)
@@ -39,14 +41,9 @@ def reaching_sides(sim, vids: list[str], widths: list[float], lane_widths: dict
         lane = sim.vehicle.getLaneID(vid)
         if not lane or lane.startswith(":"):
             continue
-        if lane not in lane_widths:
-            lane_widths[lane] = sim.lane.getWidth(lane)
-        inner = 0.5 * lane_widths[lane] - 0.5 * width - SHADOW_MARGIN_M
-        lat = sim.vehicle.getLateralLanePosition(vid)  # + left of the lane's centre
-        if lat > inner:
-            out.append((vid, 1))
-        elif -lat > inner:
-            out.append((vid, -1))
+        reach, side = lane_reach(sim, vid, lane, width, lane_widths)
+        if reach > -SHADOW_MARGIN_M:
+            out.append((vid, side))
     return out
 
 

@@ -289,10 +289,18 @@ def outside_lane(sim, vid: str, lane: str, width: float, lane_widths: dict[str, 
     """How far (m) the vehicle's box (``width`` m) reaches beyond the edge of the lane
     SUMO mapped it to (the nearest one: beyond it by more than a lane's width means off
     the road); ``lane_widths``: a cache the caller keeps."""
-    lateral = abs(sim.vehicle.getLateralLanePosition(vid))
+    return lane_reach(sim, vid, lane, width, lane_widths)[0]
+
+
+def lane_reach(sim, vid: str, lane: str, width: float, lane_widths: dict[str, float]
+               ) -> tuple[float, int]:
+    """(how far the box reaches beyond a line of ``lane``, m — negative: inside by that
+    much —, which line: +1 left, −1 right), by SUMO's lateral place of its front bumper;
+    ``lane_widths``: a cache the caller keeps (lane → width, m)."""
+    lateral = sim.vehicle.getLateralLanePosition(vid)  # + left of the lane's centre
     if lane not in lane_widths:
         lane_widths[lane] = sim.lane.getWidth(lane)
-    return lateral + 0.5 * width - 0.5 * lane_widths[lane]
+    return abs(lateral) + 0.5 * width - 0.5 * lane_widths[lane], 1 if lateral >= 0 else -1
 
 
 def lateral_room(sim, vid: str, width: float, cache: dict
