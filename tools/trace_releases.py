@@ -49,10 +49,9 @@ def _state(sim, ctl, vid: str) -> dict:
 def _collision(sim, ctl, c, past: deque) -> dict:
     """One SUMO collision involving a driven car: who hit whom, where, how fast, and how
     they came there (``past``: snapshots of every vehicle, one per step, newest last)."""
-    return {"t": sim.simulation.getTime(), "type": c.type, "lane": c.lane,
-            "pos": round(c.pos, 1), "collider": c.collider, "victim": c.victim,
-            "collider_is": _who(ctl, c.collider), "victim_is": _who(ctl, c.victim),
-            "collider_speed": round(c.colliderSpeed, 2), "victim_speed": round(c.victimSpeed, 2),
+    from kigras_sumo.sumo.stats import collision_event
+
+    return {**collision_event(sim.simulation.getTime(), c, ctl),
             "driven": [_state(sim, ctl, v) for v in (c.collider, c.victim) if v in ctl.driven],
             "before": _approach(past, c.collider, c.victim, sim.simulation.getDeltaT())}
 
@@ -96,7 +95,7 @@ def _new_overlaps(sim, ctl, before: set) -> tuple[list[dict], set]:
     summary's ``overlaps_driven``: SUMO sees none of those its sublane model misses),
     each car's id, who drives it, SUMO lane and lateral place, speed and heading; and the
     pairs overlapping now (pass them back). Nothing between decision instants."""
-    from kigras_sumo.sumo.stats import driven_overlaps
+    from kigras_sumo.sumo.stats import driven_overlaps, who
 
     now = driven_overlaps(ctl, sim.simulation.getTime())
     if now is None:
@@ -104,16 +103,11 @@ def _new_overlaps(sim, ctl, before: set) -> tuple[list[dict], set]:
     live = ctl.live
     index = {v: i for i, v in enumerate(live.ids)}
     w = live.world
-    cars = lambda pair: [{"vid": v, "is": _who(ctl, v), "lane": sim.vehicle.getLaneID(v),  # noqa: E731
+    cars = lambda pair: [{"vid": v, "is": who(ctl, v), "lane": sim.vehicle.getLaneID(v),  # noqa: E731
                           "lateral_m": round(sim.vehicle.getLateralLanePosition(v), 2),
                           "speed": round(float(w.speed[index[v]]), 1),
                           "yaw_deg": round(math.degrees(w.yaw[index[v]]))} for v in sorted(pair)]
     return [{"t": sim.simulation.getTime(), "cars": cars(p)} for p in now - before], now
-
-
-def _who(ctl, vid: str) -> str:
-    """L: driven by the model; H: a selected car SUMO drives through a junction; S: SUMO's."""
-    return "L" if vid in ctl.driven else "H" if vid in ctl.paused else "S"
 
 
 def start_scenario(scenario: str, seed: int, sublane: float | None,

@@ -53,8 +53,28 @@ def driven_overlaps(ctl, now: float) -> set[frozenset] | None:
 def new_collisions(sim, overlapping: set) -> tuple[list[frozenset], set]:
     """The colliding pairs SUMO lists now that were not overlapping at the last step, and
     the pairs overlapping now (pass them back next step): a collision counts once."""
-    pairs = {frozenset((c.collider, c.victim)) for c in sim.simulation.getCollisions()}
-    return list(pairs - overlapping), pairs
+    now = collisions_now(sim)
+    return [p for p in now if p not in overlapping], set(now)
+
+
+def collisions_now(sim) -> dict[frozenset, object]:
+    """SUMO's collisions of the step just made, by pair of ids (one record per pair)."""
+    return {frozenset((c.collider, c.victim)): c for c in sim.simulation.getCollisions()}
+
+
+def who(ctl, vid: str) -> str:
+    """L: driven by the model; H: a selected car SUMO drives through a junction; S: SUMO's."""
+    return "L" if vid in ctl.driven else "H" if vid in ctl.paused else "S"
+
+
+def collision_event(t: float, c, ctl) -> dict:
+    """One SUMO collision as the summary lists it: time (s), SUMO's type ("collision":
+    rear-end on a lane, "junction", …), lane and position on it (m), both ids, who drove
+    each (:func:`who`) and their speeds (m/s)."""
+    return {"t": round(t, 2), "type": c.type, "lane": c.lane, "pos": round(c.pos, 1),
+            "collider": c.collider, "victim": c.victim,
+            "collider_is": who(ctl, c.collider), "victim_is": who(ctl, c.victim),
+            "collider_speed": round(c.colliderSpeed, 2), "victim_speed": round(c.victimSpeed, 2)}
 
 
 @dataclass
@@ -69,17 +89,23 @@ class RunStats:
     driven_distance_m: float = 0.0
     driven_time_s: float = 0.0
     handed_distance_m: float = 0.0  # selected vehicles SUMO drove through junctions
+    events: list = field(default_factory=list)  # collision_event of each with a selected car
     _sumo_pairs: set = field(default_factory=set, repr=False)
     _own_pairs: set = field(default_factory=set, repr=False)
 
     def update(self, sim, ctl) -> None:
         """Account the step SUMO just made (``ctl`` the KigrasController)."""
-        new, self._sumo_pairs = new_collisions(sim, self._sumo_pairs)
+        now = collisions_now(sim)
+        new = [pair for pair in now if pair not in self._sumo_pairs]
+        self._sumo_pairs = set(now)
         self.collisions_all += len(new)
         driven = [any(v in ctl.driven for v in pair) for pair in new]
         self.collisions_driven += sum(driven)
-        self.collisions_handed += sum(not d and any(v in ctl.paused for v in pair)
-                                      for d, pair in zip(driven, new, strict=True))
+        handed = [not d and any(v in ctl.paused for v in pair)
+                  for d, pair in zip(driven, new, strict=True)]
+        self.collisions_handed += sum(handed)
+        self.events += [collision_event(sim.simulation.getTime(), now[pair], ctl)
+                        for pair, d, h in zip(new, driven, handed, strict=True) if d or h]
         own = driven_overlaps(ctl, sim.simulation.getTime())
         if own is not None:
             self.overlaps_driven += len(own - self._own_pairs)
@@ -113,7 +139,8 @@ class RunStats:
                 "releases_finished": finished,
                 "route_completion": releases.get("route_end", 0) / finished if finished else None,
                 "offroad_release_rate": (releases.get("offroad", 0) + releases.get("lost_lane", 0))
-                / finished if finished else None}
+                / finished if finished else None,
+                "collision_events": self.events}
 
 
 def trip_summary(tripinfo: Path, driven: set[str] | dict[str, float]) -> dict:

@@ -1,0 +1,38 @@
+"""A run's totals on real libsumo: each collision with a learned car is listed, once."""
+
+import numpy as np
+from sumo_helpers import fixed_policy, sumo_on
+
+from kigras_sumo.sumo.controller import attach
+from kigras_sumo.sumo.stats import RunStats
+
+
+def _flat_out(u: np.ndarray) -> np.ndarray:
+    """Logits of a driver who always accelerates hardest and never steers."""
+    return 10.0 * u[:, 0] - 10.0 * np.abs(u[:, 1])
+
+
+def test_a_learned_car_driving_into_a_stopped_one_is_listed_once():
+    with sumo_on("freeway") as (sim, controllers):
+        sim.route.add("r", ["AB", "BC", "CD"])
+        sim.vehicle.add("stopped", "r", departLane="0", departPos="300", departSpeed="0")
+        sim.vehicle.add("kig", "r", departLane="0", departPos="150", departSpeed="20")
+        sim.simulationStep()
+        sim.vehicle.setSpeedMode("stopped", 0)
+        sim.vehicle.setLaneChangeMode("stopped", 0)
+        sim.vehicle.setSpeed("stopped", 0.0)
+        ctl = attach(sim, fixed_policy(_flat_out), ids="^kig$", shadow=False)
+        controllers.append(ctl)
+        stats = RunStats()
+        for _ in range(150):
+            sim.simulationStep()
+            stats.update(sim, ctl)
+        s = stats.summary(dict(ctl.counters.releases))
+    assert ctl.counters.takeovers == 1
+    events = s["collision_events"]
+    assert s["collisions_driven"] == len(events) == 1  # it stays on it: counted once
+    e = events[0]
+    assert {e["collider"], e["victim"]} == {"kig", "stopped"}
+    assert e["collider_is"] == "L" and e["victim_is"] == "S"
+    assert e["collider_speed"] > 10.0 and e["victim_speed"] == 0.0
+    assert e["lane"].startswith("AB_") and 1.0 < e["t"] < 15.0
