@@ -291,6 +291,19 @@ def _run_run(args: argparse.Namespace) -> int:
                 sampling, not getattr(args, "no_fcd", False),
                 GuardConfig() if getattr(args, "guard", False) else None,
                 SUBLANE_M if getattr(args, "sublane", None) is None else args.sublane)
+    _print_run(s)
+    if s["interrupted"]:
+        print(f"interrupted at {s['simulated_s']:.0f} s: the summary covers what was "
+              f"simulated; wrote {args.out / 'summary.json'}", file=sys.stderr)
+        return 130
+    print(f"wrote {args.out / 'summary.json'}")
+    return 0
+
+
+def _print_run(s: dict) -> None:
+    """The summary of ``kigras-sumo run`` in a few lines."""
+    from kigras_sumo.sumo.stats import collision_kinds
+
     print(f"\n{s['simulated_s']:.0f} s simulated in {s['wall_s']:.0f} s "
           f"({s['real_time_factor']:.1f}× real time); {s['vehicles_driven']} vehicles driven, "
           f"{s['decisions']} decisions ({s['decisions_per_s']:.0f}/s)")
@@ -304,18 +317,16 @@ def _run_run(args: argparse.Namespace) -> int:
           f"{per_km if per_km is None else round(per_km, 1)} per 1,000 driven km), box "
           f"overlaps {s['overlaps_driven']}; all collisions {s['collisions_all']}; teleports "
           f"{s['teleports']}")
+    if s["collision_events"]:
+        kinds = ", ".join(f"{k} {n}" for k, n in collision_kinds(s["collision_events"]).items())
+        print(f"  by kind (type:collider->victim; L learned, H handed to SUMO, S SUMO's): "
+              f"{kinds} — each listed in summary.json's collision_events")
     done = s["route_completion"]
     if s["guard"]:
         print(f"guard: intervened in {s['guarded_decisions']} of {s['decisions']} decisions"
               f"; looked again at {s['second_looks']}, {s['redrawn_decisions']} drawn again")
     print(f"releases {s['releases']}; route completion "
           f"{'n/a' if done is None else f'{100 * done:.0f} %'} of finished takeovers")
-    if s["interrupted"]:
-        print(f"interrupted at {s['simulated_s']:.0f} s: the summary covers what was "
-              f"simulated; wrote {args.out / 'summary.json'}", file=sys.stderr)
-        return 130
-    print(f"wrote {args.out / 'summary.json'}")
-    return 0
 
 
 def _add_demo(sub: argparse._SubParsersAction) -> None:

@@ -4,7 +4,7 @@ import numpy as np
 from sumo_helpers import fixed_policy, sumo_on
 
 from kigras_sumo.sumo.controller import attach
-from kigras_sumo.sumo.stats import RunStats
+from kigras_sumo.sumo.stats import RunStats, collision_kinds
 
 
 def _flat_out(u: np.ndarray) -> np.ndarray:
@@ -36,3 +36,10 @@ def test_a_learned_car_driving_into_a_stopped_one_is_listed_once():
     assert e["collider_is"] == "L" and e["victim_is"] == "S"
     assert e["collider_speed"] > 10.0 and e["victim_speed"] == 0.0
     assert e["lane"].startswith("AB_") and 1.0 < e["t"] < 15.0
+    assert collision_kinds(events) == {f"{e['type']}:L->S": 1}
+
+
+def test_collision_kinds_count_most_first():
+    e = [{"type": t, "collider_is": a, "victim_is": b}
+         for t, a, b in [("junction", "S", "L"), ("collision", "L", "S"), ("junction", "S", "L")]]
+    assert list(collision_kinds(e).items()) == [("junction:S->L", 2), ("collision:L->S", 1)]

@@ -178,10 +178,11 @@ def trace(scenario: str, end: float, guard: bool, seed: int, takeover: float,
         ctl.detach()
         sim.simulationStep()
         sim.close()
-    kinds = Counter(f"{c['type']}:{c['collider_is']}->{c['victim_is']}" for c in collisions)
+    from kigras_sumo.sumo.stats import collision_kinds
+
     return {"releases": releases, "by_cause": dict(Counter(r["cause"] for r in released)),
-            "collisions_by_kind": dict(kinds), "collisions": collisions, "overlaps": overlaps,
-            "released": released, "standing_at_end": standing}
+            "collisions_by_kind": collision_kinds(collisions), "collisions": collisions,
+            "overlaps": overlaps, "released": released, "standing_at_end": standing}
 
 
 def main() -> int:

@@ -10,6 +10,7 @@ the step it starts to overlap.
 from __future__ import annotations
 
 import xml.etree.ElementTree as ET
+from collections import Counter
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -75,6 +76,13 @@ def collision_event(t: float, c, ctl) -> dict:
             "collider": c.collider, "victim": c.victim,
             "collider_is": who(ctl, c.collider), "victim_is": who(ctl, c.victim),
             "collider_speed": round(c.colliderSpeed, 2), "victim_speed": round(c.victimSpeed, 2)}
+
+
+def collision_kinds(events: list[dict]) -> dict[str, int]:
+    """How many of ``events`` (:func:`collision_event`) of each kind, "type:collider->victim"
+    (e.g. "collision:L->S": a learned car ran into a SUMO car on a lane), most first."""
+    kinds = Counter(f"{e['type']}:{e['collider_is']}->{e['victim_is']}" for e in events)
+    return dict(kinds.most_common())
 
 
 @dataclass
