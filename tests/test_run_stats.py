@@ -36,6 +36,10 @@ def test_a_learned_car_driving_into_a_stopped_one_is_listed_once():
     assert e["collider_is"] == "L" and e["victim_is"] == "S"
     assert e["collider_speed"] > 10.0 and e["victim_speed"] == 0.0
     assert e["lane"].startswith("AB_") and 1.0 < e["t"] < 15.0
+    lane, lateral = e["victim_place"]
+    assert lane == e["lane"] and abs(lateral) < 0.1  # the stopped car on its lane's centre
+    assert e["collider_place"][0].startswith("AB_")  # moved onto the stopped car, the
+    # learned one is mapped by SUMO to the next lane (AB_1, 1.5 m right of its centre)
     assert collision_kinds(events) == {f"{e['type']}:L->S": 1}
 
 

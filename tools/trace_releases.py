@@ -51,7 +51,7 @@ def _collision(sim, ctl, c, past: deque) -> dict:
     they came there (``past``: snapshots of every vehicle, one per step, newest last)."""
     from kigras_sumo.sumo.stats import collision_event
 
-    return {**collision_event(sim.simulation.getTime(), c, ctl),
+    return {**collision_event(sim, c, ctl),
             "driven": [_state(sim, ctl, v) for v in (c.collider, c.victim) if v in ctl.driven],
             "before": _approach(past, c.collider, c.victim, sim.simulation.getDeltaT())}
 

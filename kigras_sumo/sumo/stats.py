@@ -68,14 +68,26 @@ def who(ctl, vid: str) -> str:
     return "L" if vid in ctl.driven else "H" if vid in ctl.paused else "S"
 
 
-def collision_event(t: float, c, ctl) -> dict:
-    """One SUMO collision as the summary lists it: time (s), SUMO's type ("collision":
-    rear-end on a lane, "junction", …), lane and position on it (m), both ids, who drove
-    each (:func:`who`) and their speeds (m/s)."""
-    return {"t": round(t, 2), "type": c.type, "lane": c.lane, "pos": round(c.pos, 1),
-            "collider": c.collider, "victim": c.victim,
+def collision_event(sim, c, ctl) -> dict:
+    """One SUMO collision ``c`` of the step just made, as the summary lists it: time (s),
+    SUMO's type ("collision": on a lane, "junction", …), lane and position on it (m), both
+    ids, who drove each (:func:`who`), their speeds (m/s) and their places (:func:`place`)
+    — a SUMO car on one lane that ran into a learned one placed on the next, 1.2 m off
+    its centre, is the one SUMO's missing shadow lane lets through (sumo/shadow.py)."""
+    return {"t": round(sim.simulation.getTime(), 2), "type": c.type, "lane": c.lane,
+            "pos": round(c.pos, 1), "collider": c.collider, "victim": c.victim,
             "collider_is": who(ctl, c.collider), "victim_is": who(ctl, c.victim),
-            "collider_speed": round(c.colliderSpeed, 2), "victim_speed": round(c.victimSpeed, 2)}
+            "collider_speed": round(c.colliderSpeed, 2), "victim_speed": round(c.victimSpeed, 2),
+            "collider_place": place(sim, c.collider), "victim_place": place(sim, c.victim)}
+
+
+def place(sim, vid: str) -> list | None:
+    """A vehicle's SUMO lane and lateral place on it (m, + left of its centre line); None
+    for a person or a vehicle SUMO no longer has."""
+    try:
+        return [sim.vehicle.getLaneID(vid), round(sim.vehicle.getLateralLanePosition(vid), 2)]
+    except Exception:  # noqa: BLE001 - libsumo and traci raise different types
+        return None
 
 
 def collision_kinds(events: list[dict]) -> dict[str, int]:
@@ -112,7 +124,7 @@ class RunStats:
         handed = [not d and any(v in ctl.paused for v in pair)
                   for d, pair in zip(driven, new, strict=True)]
         self.collisions_handed += sum(handed)
-        self.events += [collision_event(sim.simulation.getTime(), now[pair], ctl)
+        self.events += [collision_event(sim, now[pair], ctl)
                         for pair, d, h in zip(new, driven, handed, strict=True) if d or h]
         own = driven_overlaps(ctl, sim.simulation.getTime())
         if own is not None:
