@@ -177,17 +177,96 @@ def _schedule(opt, cfg: TrainConfig, total: int, step: int, state: dict | None):
     return sched
 
 
-def train(data: list[Path], out: Path, model_cfg: ModelConfig = ModelConfig(),
-          cfg: TrainConfig = TrainConfig(), show_progress: bool = True) -> dict:
-    """Train (or resume) a model on the shards under ``data``; returns the summary."""
-    from tqdm import tqdm
+@dataclass
+class _Loop:
+    """One rank's training run once set up: the model (``net`` its DDP wrapper), optimiser,
+    training windows (``first``, ``length``, sequence ``site``), and the loop's place —
+    what :func:`train` builds and each :meth:`epoch` advances."""
 
+    cfg: TrainConfig
+    model: KigrasModel
+    net: torch.nn.Module
+    opt: torch.optim.Optimizer
+    data: ShardSet
+    windows: tuple[np.ndarray, np.ndarray, np.ndarray]  # first, length, site
+    device: torch.device
+    rank: int
+    world: int
+    per_rank: int
+    windows_per_epoch: int  # its expected size under the site weights, every epoch and rank
+    drop: torch.Generator  # prev_dropout's draws
+    step: int = 0
+    epoch: int = 0
+    total: int = 0
+
+    @property
+    def steps_per_epoch(self) -> int:
+        return max(1, self.windows_per_epoch // (self.per_rank * self.world))
+
+    def run_step(self, sel: np.ndarray) -> torch.Tensor:
+        """Forward and backward of the windows ``sel`` (no optimiser step); the loss."""
+        first, length, _ = self.windows
+        w, start = self.model.cfg.max_steps, self.model.cfg.start_token
+        batch, targets = self.data.batch(first[sel], length[sel], w)
+        if self.cfg.prev_dropout > 0:
+            hide = torch.rand(batch.prev.shape, generator=self.drop) < self.cfg.prev_dropout
+            batch.prev.masked_fill_(hide, start)
+        _, loss = self.net(batch.to(self.device), targets.to(self.device))
+        self.opt.zero_grad(set_to_none=True)
+        loss.backward()
+        torch.nn.utils.clip_grad_norm_(self.model.parameters(), self.cfg.grad_clip)
+        return loss
+
+    def plan(self) -> int:
+        """Total steps (:func:`_plan_steps`, probed on a typical batch), the same on every
+        rank."""
+        n = len(self.windows[0])
+        probe = np.random.default_rng(self.cfg.seed).choice(n, min(self.per_rank, n),
+                                                            replace=False)
+        total = _plan_steps(self.cfg, self.steps_per_epoch, lambda: self.run_step(probe))
+        if self.world > 1:  # every rank must run the same schedule
+            t = torch.tensor([total], device=self.device)
+            dist.broadcast(t, 0)
+            total = int(t.item())
+        return total
+
+    def epoch_steps(self, sched, bar, log, save, started: float) -> None:
+        """The rest of this epoch's steps (from ``step``), logging every 10th; ``save()``
+        a checkpoint every ``checkpoint_every_s``; stops at ``total`` or out of time."""
+        cfg, last_save = self.cfg, time.perf_counter()
+        order = epoch_order(self.windows[2], cfg.site_weights, cfg.seed + self.epoch)
+        order = np.resize(order, max(len(order), self.steps_per_epoch * self.per_rank
+                                     * self.world))
+        for i in range(self.step - self.epoch * self.steps_per_epoch, self.steps_per_epoch):
+            lo = (i * self.world + self.rank) * self.per_rank
+            loss = self.run_step(order[lo:lo + self.per_rank])
+            self.opt.step()
+            sched.step()
+            self.step += 1
+            bar.update(1)
+            if self.step % 10 == 0 or self.step == self.total:
+                ce = float(loss.detach())
+                log(self.step, train_ce=ce, lr=sched.get_last_lr()[0])
+                bar.set_postfix(ce=f"{ce:.3f}")
+            if self.rank == 0 and time.perf_counter() - last_save > cfg.checkpoint_every_s:
+                save({})
+                last_save = time.perf_counter()
+            over = cfg.time_budget_s > 0 and time.perf_counter() - started > cfg.time_budget_s
+            if self.step >= self.total or over:  # a slower machine than the probe: stop
+                self.total = self.step if over else self.total
+                break
+        self.epoch += 1
+
+
+def _setup(data: list[Path], model_cfg: ModelConfig, cfg: TrainConfig
+           ) -> tuple[_Loop, ShardSet]:
+    """The distributed group, seeds, data, model and optimiser of a run: its loop (at step
+    0, nothing planned) and the validation set."""
     device = _init_distributed()
     rank, world = _rank()
     if cfg.threads:
         torch.set_num_threads(cfg.threads)
     torch.manual_seed(cfg.seed + rank)
-    out.mkdir(parents=True, exist_ok=True)
     train_set = ShardSet.load(data, "train")
     val_set = ShardSet.load(data, "val")
     model = KigrasModel(model_cfg).to(device)
@@ -195,75 +274,51 @@ def train(data: list[Path], out: Path, model_cfg: ModelConfig = ModelConfig(),
         _init_from(model, Path(cfg.init))
     net = torch.nn.parallel.DistributedDataParallel(model) if world > 1 else model
     opt = torch.optim.AdamW(model.parameters(), lr=cfg.lr, weight_decay=cfg.weight_decay)
-    w = model_cfg.max_steps
-    first, length, seq = train_set.windows(w)
+    first, length, seq = train_set.windows(model_cfg.max_steps)
     site = train_set.seq_site[seq]
     per_rank = max(1, cfg.batch_size // world)
-    # the epoch's size is its expected size, the same for every epoch and rank
     expected = int(sum(float(cfg.site_weights.get(s, 1.0)) for s in site))
-    steps_per_epoch = max(1, expected // (per_rank * world))
+    loop = _Loop(cfg, model, net, opt, train_set, (first, length, site), device, rank, world,
+                 per_rank, expected, torch.Generator().manual_seed(cfg.seed + 1000 + rank))
+    return loop, val_set
 
-    drop_gen = torch.Generator().manual_seed(cfg.seed + 1000 + rank)
 
-    def run_step(sel: np.ndarray) -> torch.Tensor:
-        batch, targets = train_set.batch(first[sel], length[sel], w)
-        if cfg.prev_dropout > 0:
-            hide = torch.rand(batch.prev.shape, generator=drop_gen) < cfg.prev_dropout
-            batch.prev.masked_fill_(hide, model_cfg.start_token)
-        _, loss = net(batch.to(device), targets.to(device))
-        opt.zero_grad(set_to_none=True)
-        loss.backward()
-        torch.nn.utils.clip_grad_norm_(model.parameters(), cfg.grad_clip)
-        return loss
+def train(data: list[Path], out: Path, model_cfg: ModelConfig = ModelConfig(),
+          cfg: TrainConfig = TrainConfig(), show_progress: bool = True) -> dict:
+    """Train (or resume) a model on the shards under ``data``; returns the summary."""
+    from tqdm import tqdm
 
-    probe_sel = np.random.default_rng(cfg.seed).choice(len(first), min(per_rank, len(first)),
-                                                       replace=False)  # a typical batch
-    total = _plan_steps(cfg, steps_per_epoch, lambda: run_step(probe_sel))
-    if world > 1:  # every rank must run the same schedule
-        t = torch.tensor([total], device=device)
-        dist.broadcast(t, 0)
-        total = int(t.item())
+    out.mkdir(parents=True, exist_ok=True)
+    loop, val_set = _setup(data, model_cfg, cfg)
+    model, rank = loop.model, loop.rank
+    loop.total = loop.plan()
     ckpt = out / "ckpt.pt"
-    step, epoch, state = _resume(ckpt, model, opt, device)
-    sched = _schedule(opt, cfg, total, step, state)
+    loop.step, loop.epoch, state = _resume(ckpt, model, loop.opt, loop.device)
+    sched = _schedule(loop.opt, cfg, loop.total, loop.step, state)
     log = _Log(out, rank == 0)
-    bar = tqdm(total=total, initial=step, desc="train", unit="step",
+    bar = tqdm(total=loop.total, initial=loop.step, desc="train", unit="step",
                disable=not show_progress or rank != 0)
+
+    def save(extra: dict) -> None:
+        save_checkpoint(ckpt, model, loop.opt, sched, loop.step, loop.epoch, model_cfg, cfg,
+                        extra)
+
     val: dict[str, float] = {}
-    start_time = last_save = time.perf_counter()
-    while step < total:
-        perm = epoch_order(site, cfg.site_weights, cfg.seed + epoch)
-        perm = np.resize(perm, max(len(perm), steps_per_epoch * per_rank * world))
-        for i in range(step - epoch * steps_per_epoch, steps_per_epoch):
-            lo = (i * world + rank) * per_rank
-            loss = run_step(perm[lo:lo + per_rank])
-            opt.step()
-            sched.step()
-            step += 1
-            bar.update(1)
-            if step % 10 == 0 or step == total:
-                ce = float(loss.detach())
-                log(step, train_ce=ce, lr=sched.get_last_lr()[0])
-                bar.set_postfix(ce=f"{ce:.3f}")
-            if rank == 0 and time.perf_counter() - last_save > cfg.checkpoint_every_s:
-                save_checkpoint(ckpt, model, opt, sched, step, epoch, model_cfg, cfg, {})
-                last_save = time.perf_counter()
-            over = cfg.time_budget_s > 0 and time.perf_counter() - start_time > cfg.time_budget_s
-            if step >= total or over:  # a slower machine than the probe: stop on time
-                total = step if over else total
-                break
-        epoch += 1
-        val = evaluate(model, val_set, device)
+    started = time.perf_counter()
+    while loop.step < loop.total:
+        loop.epoch_steps(sched, bar, log, save, started)
+        val = evaluate(model, val_set, loop.device)
         if rank == 0:
-            log(step, **val)
-            save_checkpoint(ckpt, model, opt, sched, step, epoch, model_cfg, cfg, {"val": val})
-            bar.write(f"epoch {epoch}: step {step}/{total}, val CE {val['val_ce']:.3f}")
+            log(loop.step, **val)
+            save({"val": val})
+            bar.write(f"epoch {loop.epoch}: step {loop.step}/{loop.total}, "
+                      f"val CE {val['val_ce']:.3f}")
     bar.close()
-    summary = {"steps": step, "epochs": epoch, "val": val, "parameters": model.num_parameters(),
-               "train_windows": len(first), "windows_per_epoch": expected,
-               "train_samples": train_set.num_samples,
-               "val_samples": val_set.num_samples, "world_size": world,
-               "seconds": time.perf_counter() - start_time,
+    summary = {"steps": loop.step, "epochs": loop.epoch, "val": val,
+               "parameters": model.num_parameters(), "train_windows": len(loop.windows[0]),
+               "windows_per_epoch": loop.windows_per_epoch,
+               "train_samples": loop.data.num_samples, "val_samples": val_set.num_samples,
+               "world_size": loop.world, "seconds": time.perf_counter() - started,
                "model_config": model_cfg.to_dict(), "train_config": asdict(cfg)}
     _finish(out, model, summary, rank)
     return summary
