@@ -5,7 +5,11 @@
 One row per summary, named by its folder (``…/NAME/summary.json``) or its file stem; with
 several, a last row pools them: collisions with driven cars over all their driven km, and
 the exact (Garwood) 95 % Poisson interval of that rate — a handful of collisions per run
-cannot tell two codes apart that differ by less than it.
+cannot tell two codes apart that differ by less than it. Summaries that list their
+collisions (``collision_events``) get a second table: collisions with selected cars by kind
+(SUMO's type, collider -> victim: L learned, H SUMO through a junction, S SUMO's own car)
+per run, and how many of each were between cars SUMO had on different lanes (a car
+reaching over a line: what sumo/shadow.py is for).
 """
 
 from __future__ import annotations
@@ -70,6 +74,37 @@ def pooled(paths: list[Path]) -> str:
             f"{sum(d['overlaps_driven'] for d in runs)} | | | | | | | |")
 
 
+def kinds_table(paths: list[Path]) -> str | None:
+    """The collisions-by-kind table of the summaries at ``paths`` that list their
+    collisions; None if none does. A cell: collisions of that kind, and of them between
+    cars on different SUMO lanes in brackets."""
+    from kigras_sumo.sumo.stats import collision_kinds, kind_of
+
+    runs = {(p.parent.name if p.name == "summary.json" else p.stem): d for p in paths
+            if "collision_events" in (d := json.loads(p.read_text()))}
+    if not runs:
+        return None
+    events = {name: d["collision_events"] for name, d in runs.items()}
+    kinds = list(collision_kinds([e for ev in events.values() for e in ev]))
+
+    def cell(ev: list[dict], kind: str) -> str:
+        of = [e for e in ev if kind_of(e) == kind]
+        across = sum(_across(e) for e in of)
+        return f"{len(of)} ({across})" if of else "0"
+
+    head = "| kind (across lanes) | " + " | ".join(runs) + " | all |\n" + "|---" * (
+        len(runs) + 2) + "|"
+    rows = [f"| {k} | " + " | ".join(cell(ev, k) for ev in events.values())
+            + f" | {cell([e for ev in events.values() for e in ev], k)} |" for k in kinds]
+    return "\n".join([head, *rows])
+
+
+def _across(event: dict) -> bool:
+    """Whether SUMO had the two cars of a collision on different lanes."""
+    a, b = event.get("collider_place"), event.get("victim_place")
+    return a is not None and b is not None and a[0] != b[0]
+
+
 def main(argv: list[str]) -> int:
     if not argv or argv[0] in ("-h", "--help"):
         print(__doc__.strip(), file=sys.stderr)
@@ -83,6 +118,8 @@ def main(argv: list[str]) -> int:
             return 1
     if len(argv) > 1:
         print(pooled([Path(a) for a in argv]))
+    if (table := kinds_table([Path(a) for a in argv])) is not None:
+        print("\n" + table)
     return 0
 
 

@@ -90,11 +90,16 @@ def place(sim, vid: str) -> list | None:
         return None
 
 
+def kind_of(event: dict) -> str:
+    """A collision's kind, "type:collider->victim" (:func:`collision_event`; e.g.
+    "collision:L->S": a learned car ran into a SUMO car on a lane)."""
+    return f"{event['type']}:{event['collider_is']}->{event['victim_is']}"
+
+
 def collision_kinds(events: list[dict]) -> dict[str, int]:
-    """How many of ``events`` (:func:`collision_event`) of each kind, "type:collider->victim"
-    (e.g. "collision:L->S": a learned car ran into a SUMO car on a lane), most first."""
-    kinds = Counter(f"{e['type']}:{e['collider_is']}->{e['victim_is']}" for e in events)
-    return dict(kinds.most_common())
+    """How many of ``events`` (:func:`collision_event`) of each kind (:func:`kind_of`),
+    most first."""
+    return dict(Counter(kind_of(e) for e in events).most_common())
 
 
 @dataclass
