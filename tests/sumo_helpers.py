@@ -45,14 +45,7 @@ def follower_sees(offset_m, remote: bool, each_step=None, steps: int = 75) -> tu
     end (m/s). ``offset_m`` may be a function of the step (moved cars only);
     ``each_step(sim)``, if given, runs after each move, before the step."""
     with sumo_on("freeway", "--lateral-resolution", "0.8") as (sim, _):
-        sim.route.add("r", ["AB", "BC", "CD"])
-        sim.vehicle.add("ahead", "r", departLane="0", departPos="600", departSpeed="15")
-        sim.vehicle.add("behind", "r", departLane="1", departPos="500", departSpeed="25")
-        sim.simulationStep()
-        sim.vehicle.setSpeedMode("ahead", 0)
-        sim.vehicle.setLaneChangeMode("ahead", 0)
-        sim.vehicle.setSpeed("ahead", 15.0)
-        sim.vehicle.setLaneChangeMode("behind", 0)
+        two_cars(sim, ("ahead", 0, 600.0, 15.0), ("behind", 1, 500.0, 25.0))
         x, y = sim.vehicle.getPosition("ahead")
         seen = False
         for step in range(steps):
@@ -69,6 +62,22 @@ def follower_sees(offset_m, remote: bool, each_step=None, steps: int = 75) -> tu
             leader = sim.vehicle.getLeader("behind", 100.0)
             seen |= leader is not None and leader[0] == "ahead"
         return seen, sim.vehicle.getSpeed("behind")
+
+
+def two_cars(sim, ahead: tuple[str, int, float, float],
+             behind: tuple[str, int, float, float]) -> None:
+    """Two cars (id, lane, position m, speed m/s) on the freeway's route AB → CD, one step
+    made: ``ahead`` kept at its speed in its lane (speed and lane-change modes 0),
+    ``behind`` driven by SUMO, keeping its lane."""
+    sim.route.add("r", ["AB", "BC", "CD"])
+    for vid, lane, pos, speed in (ahead, behind):
+        sim.vehicle.add(vid, "r", departLane=str(lane), departPos=str(pos),
+                        departSpeed=str(speed))
+    sim.simulationStep()
+    sim.vehicle.setSpeedMode(ahead[0], 0)
+    sim.vehicle.setLaneChangeMode(ahead[0], 0)
+    sim.vehicle.setSpeed(ahead[0], ahead[3])
+    sim.vehicle.setLaneChangeMode(behind[0], 0)
 
 
 def fixed_policy(logit) -> KigrasModel:

@@ -1,7 +1,7 @@
 """A run's totals on real libsumo: each collision with a learned car is listed, once."""
 
 import numpy as np
-from sumo_helpers import fixed_policy, sumo_on
+from sumo_helpers import fixed_policy, sumo_on, two_cars
 
 from kigras_sumo.sumo.controller import attach
 from kigras_sumo.sumo.stats import RunStats, collision_kinds
@@ -14,13 +14,7 @@ def _flat_out(u: np.ndarray) -> np.ndarray:
 
 def test_a_learned_car_driving_into_a_stopped_one_is_listed_once():
     with sumo_on("freeway") as (sim, controllers):
-        sim.route.add("r", ["AB", "BC", "CD"])
-        sim.vehicle.add("stopped", "r", departLane="0", departPos="300", departSpeed="0")
-        sim.vehicle.add("kig", "r", departLane="0", departPos="150", departSpeed="20")
-        sim.simulationStep()
-        sim.vehicle.setSpeedMode("stopped", 0)
-        sim.vehicle.setLaneChangeMode("stopped", 0)
-        sim.vehicle.setSpeed("stopped", 0.0)
+        two_cars(sim, ("stopped", 0, 300.0, 0.0), ("kig", 0, 150.0, 20.0))
         ctl = attach(sim, fixed_policy(_flat_out), ids="^kig$", shadow=False)
         controllers.append(ctl)
         stats = RunStats()
