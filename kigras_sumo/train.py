@@ -181,7 +181,7 @@ def _schedule(opt, cfg: TrainConfig, total: int, step: int, state: dict | None):
 class _Loop:
     """One rank's training run once set up: the model (``net`` its DDP wrapper), optimiser,
     training windows (``first``, ``length``, sequence ``site``), and the loop's place —
-    what :func:`train` builds and each :meth:`epoch` advances."""
+    what :func:`train` builds and each :meth:`epoch_steps` advances."""
 
     cfg: TrainConfig
     model: KigrasModel

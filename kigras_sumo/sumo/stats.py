@@ -51,16 +51,12 @@ def driven_overlaps(ctl, now: float) -> set[frozenset] | None:
     return {frozenset((live.ids[i], live.ids[j])) for i, j in overlapping_pairs(live.world, rows)}
 
 
-def new_collisions(sim, overlapping: set) -> tuple[list[frozenset], set]:
-    """The colliding pairs SUMO lists now that were not overlapping at the last step, and
-    the pairs overlapping now (pass them back next step): a collision counts once."""
-    now = collisions_now(sim)
-    return [p for p in now if p not in overlapping], set(now)
-
-
-def collisions_now(sim) -> dict[frozenset, object]:
-    """SUMO's collisions of the step just made, by pair of ids (one record per pair)."""
-    return {frozenset((c.collider, c.victim)): c for c in sim.simulation.getCollisions()}
+def new_collisions(sim, overlapping: set) -> tuple[dict[frozenset, object], set]:
+    """The colliding pairs SUMO lists now that were not overlapping at the last step, each
+    with SUMO's record of it, and the pairs overlapping now (pass them back next step): a
+    collision counts once."""
+    now = {frozenset((c.collider, c.victim)): c for c in sim.simulation.getCollisions()}
+    return {p: c for p, c in now.items() if p not in overlapping}, set(now)
 
 
 def who(ctl, vid: str) -> str:
@@ -120,17 +116,15 @@ class RunStats:
 
     def update(self, sim, ctl) -> None:
         """Account the step SUMO just made (``ctl`` the KigrasController)."""
-        now = collisions_now(sim)
-        new = [pair for pair in now if pair not in self._sumo_pairs]
-        self._sumo_pairs = set(now)
+        new, self._sumo_pairs = new_collisions(sim, self._sumo_pairs)
         self.collisions_all += len(new)
         driven = [any(v in ctl.driven for v in pair) for pair in new]
         self.collisions_driven += sum(driven)
         handed = [not d and any(v in ctl.paused for v in pair)
                   for d, pair in zip(driven, new, strict=True)]
         self.collisions_handed += sum(handed)
-        self.events += [collision_event(sim, now[pair], ctl)
-                        for pair, d, h in zip(new, driven, handed, strict=True) if d or h]
+        self.events += [collision_event(sim, c, ctl)
+                        for c, d, h in zip(new.values(), driven, handed, strict=True) if d or h]
         own = driven_overlaps(ctl, sim.simulation.getTime())
         if own is not None:
             self.overlaps_driven += len(own - self._own_pairs)
