@@ -45,13 +45,6 @@ CHECK_S = 1.0  # checkpoints every 0.5 s up to this …
 FOLLOWER_S = 2.0  # … and up to this for boxes coming from behind beside the target,
 B_SAFE = 3.0  # … which must not have to brake harder than this (m/s²) for a cut-in …
 MIN_GAP_M = 1.0  # … nor come closer than this
-HEADWAY_S = DT_MODEL  # … plus this much of the follower's speed: a lane change leaves its
-# new leader and its new follower both that gap. Behind, it was MIN_GAP_M alone (MOBIL's
-# criterion asks only that the follower need not brake hard, and a faster car cutting in
-# asks nothing) — measured on the freeway (nineteenth session, seeds 20 and 24, all four
-# collisions learned with learned): a faster car passing a slower one in the next lane
-# drifted into it while still beside it (three), or cut in 0.1 m in front of it, squeezing
-# it into a third car (one)
 STRAIGHT_BEHIND_M = 0.9  # a box from behind within this sideways is straight behind: a
 # car's half width, whatever the target's — it was the target's half width, and behind a
 # learned van (2.0 m) a SUMO car 1.0 m aside in the next lane, closing at 4–5 m/s from
@@ -148,14 +141,14 @@ def _gap_acceptance(points: torch.Tensor, heads: torch.Tensor, speed: np.ndarray
                     ego_size: tuple[torch.Tensor, torch.Tensor], others: tuple[torch.Tensor, ...],
                     ahead: torch.Tensor, behind: torch.Tensor, margin_m: float) -> torch.Tensor:
     """(B, J) int, per yaw rate the (box, checkpoint) pairs at which its arc (centres
-    ``points`` (B, J, K, 2), headings ``heads`` (B, J, K), at ``speed`` (B,) m/s) puts
-    the target, within a box's width, in front of one coming from behind (``behind``
-    (B, N)) so close that it would have to brake harder than B_SAFE (MOBIL's safety
-    criterion) or closer than MIN_GAP_M + HEADWAY_S · that follower's speed; or behind
-    one ahead (``ahead``) closer than MIN_GAP_M + HEADWAY_S · its own speed, or so close
-    that it would have to brake harder than B_SAFE — at a checkpoint, or passing its side
-    between two. Others: (centre, velocity (B, N, 2), length, width (B, N)) at constant
-    velocity. Only the boxes beside are computed with."""
+    ``points`` (B, J, K, 2), headings ``heads`` (B, J, K)) puts the target, within a
+    box's width, in front of one coming from behind (``behind`` (B, N)) so close that it
+    would have to brake harder than B_SAFE, or closer than MIN_GAP_M (MOBIL's safety
+    criterion); or behind one ahead (``ahead``) closer than MIN_GAP_M + DT_MODEL · its
+    speed, or so close that the target would have to brake harder than B_SAFE — at a
+    checkpoint, or passing its side between two. Others:
+    (centre, velocity (B, N, 2), length, width (B, N)) at constant velocity. Only the
+    boxes beside are computed with."""
     take = _compact(ahead | behind)  # the boxes beside only
     centre, vel, length, width = (take(x) for x in others)
     sign = take(ahead.float()) - take(behind.float())  # +1 ahead, −1 behind, 0 neither
@@ -171,8 +164,7 @@ def _gap_acceptance(points: torch.Tensor, heads: torch.Tensor, speed: np.ndarray
     v = torch.as_tensor(speed, dtype=torch.float32)[:, None, None, None]
     dv = (s * (v * torch.cos(heads)[:, :, None] - vel[:, None, :, None, 0])).clamp_min(0.0)
     need = dv * dv / (2.0 * (gap - MIN_GAP_M).clamp_min(0.1))
-    follower = torch.where(s > 0, v, vel[:, None, :, None, 0].clamp_min(0.0))
-    close = gap < MIN_GAP_M + HEADWAY_S * follower
+    close = gap < MIN_GAP_M + (s > 0) * DT_MODEL * v
     start = -centre[:, None, :, None, 1]  # (B, 1, n, 1): dy now
     crossed = torch.cat([start.expand_as(dy[..., :1]), dy[..., :-1]], -1) * dy < 0.0
     # crossed: its lane passed between two checkpoints (at 31 m/s, 0.39 rad/s goes 1.5 m

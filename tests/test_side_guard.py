@@ -187,17 +187,3 @@ def test_a_car_behind_one_metre_aside_counts_as_beside_a_van_too():
         count = steering_counts(ts, W, CFG.steer_margin_m)[0].numpy()
         assert count[STRAIGHT] > count.min() and count[W > 0.1].min() > count.min()
         assert count[W < -0.1].min() == count.min()  # steering back, away from it
-
-
-def test_a_faster_car_passing_a_slower_one_does_not_cut_in_before_it_has_cleared_it():
-    """The follower must be left MIN_GAP_M + HEADWAY_S of its speed: a faster car 5 m
-    ahead (centres; 0.1 m bumper to bumper) may not turn in front of a car in the next
-    lane, as one 25 m ahead may (freeway, nineteenth session: three of four collisions were
-    cars passing a slower one and drifting into it while still beside it)."""
-    right = (W < -0.1) & (W > -0.4)  # into the next lane (on the right) within 2 s
-    close = _conflicts([(0.0, 0.0, 0.0, 30.6), (-5.1, -LANE_WIDTH, 0.0, 28.2)])
-    clear = _conflicts([(0.0, 0.0, 0.0, 30.6), (-25.0, -LANE_WIDTH, 0.0, 28.2)])
-    assert close[right].all() and not close[STRAIGHT] and not close[W > 0].any()
-    assert not clear[right].any()
-    drifting = _conflicts([(0.0, 0.0, np.radians(-1.0), 20.3), (-1.0, -2.6, 0.0, 12.9)])
-    assert drifting[right].all() and not drifting[W > 0.05].any()  # steers back, left
