@@ -133,6 +133,7 @@ def trace(scenario: str, end: float, guard: bool, seed: int, takeover: float,
     traces: off makes an hour of the freeway several times faster)."""
     from kigras_sumo.guard import GuardConfig
     from kigras_sumo.sumo.controller import attach
+    from kigras_sumo.sumo.stats import new_collisions
 
     sim = start_scenario(scenario, seed, sublane, extra)
     fields = set(GuardConfig.__dataclass_fields__)
@@ -159,13 +160,10 @@ def trace(scenario: str, end: float, guard: bool, seed: int, takeover: float,
             bar.update(min(sim.simulation.getDeltaT(), max(0.0, end - bar.n)))
             if approach:
                 past.append(_snapshot(sim, sizes))
-            now = {}
-            for c in sim.simulation.getCollisions():
-                now[frozenset((c.collider, c.victim))] = c
+            new, seen = new_collisions(sim, seen)
             mine = set(ctl.driven) | set(ctl.paused)  # paused: SUMO drives it for a junction
-            collisions += [_collision(sim, ctl, c, past) for pair, c in now.items()
-                           if pair not in seen and (c.collider in mine or c.victim in mine)]
-            seen = set(now)
+            collisions += [_collision(sim, ctl, c, past) for c in new.values()
+                           if c.collider in mine or c.victim in mine]
             began, overlapping = _new_overlaps(sim, ctl, overlapping)
             overlaps += began
         standing = [{**_state(sim, ctl, v), "waiting_s": sim.vehicle.getWaitingTime(v),
