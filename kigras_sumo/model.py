@@ -109,6 +109,13 @@ def _used(mask: torch.Tensor) -> int:
     return int(used[-1]) + 1 if len(used) else 1
 
 
+def _width(mask: torch.Tensor) -> torch.Tensor:
+    """(B,) long: 1 + the last valid slot of each sequence of ``mask`` (B, T, K), over its
+    steps (0 if none) — the slots a chunk trimmed to this sequence keeps."""
+    slots = torch.arange(1, mask.shape[-1] + 1)
+    return (mask.reshape(len(mask), -1, mask.shape[-1]) * slots).amax((1, 2))
+
+
 def _mlp(d_in: int, d: int) -> nn.Sequential:
     return nn.Sequential(nn.Linear(d_in, d), nn.LayerNorm(d), nn.ReLU(), nn.Linear(d, d))
 
@@ -249,15 +256,17 @@ class KigrasModel(nn.Module):
         """:meth:`encode` in parts: the batch's chunks and ``join``, which makes the scene
         tokens (B, T, d) of the batch from :meth:`fuse` of each chunk, in order. Without
         grad, with one step per sequence (a decision) and more sequences than
-        INFERENCE_CHUNK per worker, chunks of INFERENCE_CHUNK sequences of similar agent
-        counts (each trimmed to its own busiest): the same result as one pass, measured
-        10–15 % faster on two cores from 256 sequences on (as fast at 128); else the
-        batch whole."""
+        INFERENCE_CHUNK per worker, chunks of INFERENCE_CHUNK sequences of similar token
+        counts (agents and map pieces: each chunk is trimmed to its own busiest row): the
+        same result as one pass, measured 10–15 % faster on two cores from 256 sequences
+        on (as fast at 128); else the batch whole. By agents alone, the chunks of
+        ``bench_cosim``'s city (405 cars) ran 36,844 token rows for the 29,781 its rows
+        hold; by agents and map pieces 32,620 (map pieces are 48 or 64 a car there)."""
         n = b.prev.numel()
         if (torch.is_grad_enabled() or b.prev.shape[1] != 1
                 or n <= self.INFERENCE_CHUNK * workers):
             return [b], lambda parts: parts[0]
-        order = b.agent_mask.sum((1, 2)).argsort(stable=True)
+        order = (_width(b.agent_mask) + _width(b.map_mask)).argsort(stable=True)
         chunks = [StepBatch(**{k: v[order[r]] for k, v in b.__dict__.items()})
                   for r in row_blocks(n, self.INFERENCE_CHUNK)]
         return chunks, lambda parts: torch.cat(parts)[order.argsort()]
