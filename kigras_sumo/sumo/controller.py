@@ -255,10 +255,8 @@ class KigrasController:
                 act = sample(self.cache.step(self.model, h, slots), self.sampling, self._gen)
             else:  # the guard's first look reads the world, not the logits: beside the model
                 chunks, join = self.model.encode_chunks(batch, torch.get_num_threads())
-                view = (with_far(ts, world, rows, radius_m=self.guard.far_view_m)
-                        if self.guard.far_view_m else ts)  # the guard's: wider ahead
-                parts, (look, leaders, fence) = beside_map(
-                    self.model.fuse, chunks, lambda: self._first_look(view, vids, world, index))
+                parts, (view, look, leaders, fence) = beside_map(
+                    self.model.fuse, chunks, lambda: self._first_look(ts, vids, rows, world, index))
                 logits = self.cache.step(self.model, join(parts)[:, 0], slots)
                 draw = guarded_sample(logits, view, self.guard, self.vocab, self.sampling,
                                       self._gen, np.stack([self.driven[v].state for v in vids]),
@@ -272,18 +270,22 @@ class KigrasController:
             self.driven[v].action = u[k]
         self.counters.decisions += len(vids)
 
-    def _first_look(self, ts, vids: list[str], world, index: dict[str, int]):
-        """The guard's first look (:func:`~kigras_sumo.joint_guard.first_look`) with what
-        it learns from SUMO beyond the tokens (:mod:`guard_inputs`): leaders along the
-        lanes and the lines to stop at, the carriageway's edges; returns the look, the
-        leaders and the fence."""
+    def _first_look(self, ts, vids: list[str], rows: np.ndarray, world,
+                    index: dict[str, int]):
+        """The guard's first look (:func:`~kigras_sumo.joint_guard.first_look`) on its view
+        of the world — the tokens ``ts`` with the boxes farther ahead (``with_far``) — with
+        what it learns from SUMO beyond the tokens (:mod:`guard_inputs`): leaders along the
+        lanes and the lines to stop at, the carriageway's edges; returns the view, the
+        look, the leaders and the fence."""
+        view = (with_far(ts, world, rows, radius_m=self.guard.far_view_m)
+                if self.guard.far_view_m else ts)
         steps = [self.driven[v].route_step for v in vids] if self.takeover.lane_end_s else None
         leaders = sumo_leaders(self.sim, vids, world, index, steps, self.guard.decel,
                                (self._links, self._leads_to))
         widths = [self.driven[v].width for v in vids]
         fence = (carriageway_fence(self.sim, vids, widths, self._carriage)
                  if self.guard.lane_fence else None)
-        return first_look(ts, self.guard, self.vocab, leaders, fence), leaders, fence
+        return view, first_look(view, self.guard, self.vocab, leaders, fence), leaders, fence
 
     def _move(self) -> None:
         if not self.driven:
