@@ -1,12 +1,16 @@
-"""tools/paired_rounds.py: the pairs' ratios."""
+"""tools/paired_rounds.py: the pairs' ratios, the reference chunk order."""
 
 import sys
 from pathlib import Path
 
 import pytest
+import torch
+from test_model import random_batch
+
+from kigras_sumo.model import KigrasModel, ModelConfig
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tools"))
-from paired_rounds import summarise  # noqa: E402
+from paired_rounds import _by_agents, summarise  # noqa: E402
 
 
 def test_pairs_are_neighbouring_rounds_and_the_first_is_left_out():
@@ -18,3 +22,16 @@ def test_pairs_are_neighbouring_rounds_and_the_first_is_left_out():
     assert out["decide"]["beside_over_sequential"] == pytest.approx(0.8)
     assert out["decide"]["pairs"] == 4 and out["round"]["pairs"] == 3
     assert out["decide"]["sequential_ms_median"] == pytest.approx(1500.0)
+
+
+def test_the_chunk_orders_it_pairs_give_the_same_scene_tokens():
+    torch.manual_seed(0)
+    model = KigrasModel(ModelConfig(d_model=16, heads=2, fusion_layers=2, temporal_layers=1))
+    model.INFERENCE_CHUNK = 2
+    b = random_batch(9, 1)
+    with torch.no_grad():
+        whole = model.fuse(b)
+        for chunks, join in (_by_agents(model, b, 2), model.encode_chunks(b, 2)):
+            assert len(chunks) == 5
+            torch.testing.assert_close(join([model.fuse(c) for c in chunks]), whole,
+                                       atol=1e-6, rtol=1e-6)

@@ -1,19 +1,26 @@
-"""The guard's first look beside the model's fusion, or after it: paired decision rounds in
-one simulation; prints JSON.
+"""Two ways of running a guarded decision round, paired in one simulation; prints JSON.
 
-    python tools/paired_rounds.py [--grid 10] [--driven 500] [--window 30] [--warmup 400]
-                                  [--sublane 0.8] [--out F]
+    python tools/paired_rounds.py [--pair beside|chunk_order] [--grid 10] [--driven 500]
+                                  [--window 30] [--warmup 400] [--sublane 0.8] [--out F]
 
 On ``bench_cosim.py``'s city (the same cached network, demand, warm-up and attachment,
-``--guard --junctions sumo``), the controller's decision rounds alternate between the two
-ways it can run a guarded decision: ``beside`` (the shipped way: the first look computed
-while the fusion runs, :func:`~kigras_sumo.parallel.beside_map`) and ``sequential`` (the
-fusion on all threads, :func:`~kigras_sumo.parallel.thread_map`, then the first look).
-Both draw the same actions to the bit, so one simulation serves both; each round is
-timed twice — its decision alone, and the whole round until the next decision (SUMO's
-steps and the controller's per-step work included). The median over pairs of
-neighbouring rounds of ``beside / sequential`` is what to read: on this shared machine
-its speed drifts by up to 2× within minutes, and a pair sees the same drift.
+``--guard --junctions sumo``), the controller's decision rounds alternate between two
+ways, ``A`` and ``B``, of the pair asked for:
+
+- ``beside`` (default): ``sequential`` (the fusion on all threads,
+  :func:`~kigras_sumo.parallel.thread_map`, then the guard's first look) against
+  ``beside`` (the shipped way: the first look computed while the fusion runs,
+  :func:`~kigras_sumo.parallel.beside_map`). Both draw the same actions to the bit.
+- ``chunk_order``: the fusion's chunks of cars of similar agent counts (``agents``, the
+  order before the twentieth session) against similar agent and map-piece counts
+  (``tokens``, the shipped :meth:`~kigras_sumo.model.KigrasModel.encode_chunks`). The same
+  scene tokens to 1e-6 (each chunk is trimmed to its own busiest row).
+
+So one simulation serves both; each round is timed twice — its decision alone, and the
+whole round until the next decision (SUMO's steps and the controller's per-step work
+included). The median over pairs of neighbouring rounds of ``B / A`` is what to read: on
+this shared machine its speed drifts by up to 2× within minutes, and a pair sees the same
+drift.
 """
 
 from __future__ import annotations
@@ -31,9 +38,10 @@ from bench_kinematics import emit, machine  # noqa: E402
 from guarded_city import add_city_args, guarded_city  # noqa: E402
 
 import kigras_sumo.sumo.controller as controller  # noqa: E402
-from kigras_sumo.parallel import beside_map, thread_map  # noqa: E402
+from kigras_sumo.model import StepBatch  # noqa: E402
+from kigras_sumo.parallel import beside_map, row_blocks, thread_map  # noqa: E402
 
-MODES = ("sequential", "beside")
+PAIRS = {"beside": ("sequential", "beside"), "chunk_order": ("agents", "tokens")}
 
 
 def _sequential(fn, chunks, foreground):
@@ -41,61 +49,83 @@ def _sequential(fn, chunks, foreground):
     return thread_map(fn, chunks, torch.get_num_threads()), foreground()
 
 
-def paired(sim, ctl, steps: int) -> dict:
-    """Run ``steps`` SUMO steps with rounds alternating between MODES; per mode the decision
-    and round times (s), in order."""
-    times = {m: {"decide": [], "round": []} for m in MODES}
+def _by_agents(model, b: StepBatch, workers: int):
+    """``encode_chunks`` as before the twentieth session: chunks of similar agent counts."""
+    n = b.prev.numel()
+    if n <= model.INFERENCE_CHUNK * workers:
+        return [b], lambda parts: parts[0]
+    order = b.agent_mask.sum((1, 2)).argsort(stable=True)
+    chunks = [StepBatch(**{k: v[order[r]] for k, v in b.__dict__.items()})
+              for r in row_blocks(n, model.INFERENCE_CHUNK)]
+    return chunks, lambda parts: torch.cat(parts)[order.argsort()]
+
+
+def choose(ctl, pair: str, mode: str) -> None:
+    """Set the controller up to run its next round the ``mode`` way of ``pair``."""
+    if pair == "beside":
+        controller.beside_map = beside_map if mode == "beside" else _sequential
+    elif mode == "agents":
+        ctl.model.encode_chunks = lambda b, w: _by_agents(ctl.model, b, w)
+    else:
+        ctl.model.__dict__.pop("encode_chunks", None)
+
+
+def paired(sim, ctl, steps: int, pair: str = "beside") -> dict:
+    """Run ``steps`` SUMO steps with rounds alternating between the two ways of ``pair``;
+    per way the decision and round times (s), in order."""
+    modes = PAIRS[pair]
+    times = {m: {"decide": [], "round": []} for m in modes}
     state = {"k": 0, "start": None}
     decide = ctl._decide
 
     def timed(live, index):
         now = time.perf_counter()
-        mode = MODES[state["k"] % 2]
-        if state["start"] is not None:  # the round of the other mode just ended
-            times[MODES[(state["k"] - 1) % 2]]["round"].append(now - state["start"])
+        mode = modes[state["k"] % 2]
+        if state["start"] is not None:  # the round of the other way just ended
+            times[modes[(state["k"] - 1) % 2]]["round"].append(now - state["start"])
         state["start"] = now
+        choose(ctl, pair, mode)
         decide(live, index)
         times[mode]["decide"].append(time.perf_counter() - now)
         state["k"] += 1
 
-    def chosen(fn, chunks, foreground):
-        way = beside_map if MODES[state["k"] % 2] == "beside" else _sequential
-        return way(fn, chunks, foreground)
-
-    ctl._decide, controller.beside_map = timed, chosen
+    ctl._decide = timed
     try:
         for _ in range(steps):
             sim.simulationStep()
     finally:
         ctl._decide, controller.beside_map = decide, beside_map
+        ctl.model.__dict__.pop("encode_chunks", None)
     return times
 
 
 def summarise(times: dict, skip: int = 1) -> dict:
-    """Medians of each mode's times (ms) and of the pairs' ratios, the first ``skip``
-    rounds of each mode left out (the worker thread and the caches start cold)."""
-    out = {}
+    """Medians of each way's times (ms) and of the pairs' ratios B / A, the first ``skip``
+    rounds of each way left out (the worker thread and the caches start cold)."""
+    out, (first, second) = {}, list(times)
     for part in ("decide", "round"):
-        a, b = (times[m][part][skip:] for m in MODES)
+        a, b = (times[m][part][skip:] for m in (first, second))
         n = min(len(a), len(b))
         out[part] = {**{f"{m}_ms_median": 1e3 * float(np.median(t))
-                        for m, t in zip(MODES, (a, b), strict=True)},
-                     "beside_over_sequential": float(np.median(np.divide(b[:n], a[:n]))),
+                        for m, t in zip((first, second), (a, b), strict=True)},
+                     f"{second}_over_{first}": float(np.median(np.divide(b[:n], a[:n]))),
                      "pairs": n}
     return out
 
 
 def main(argv: list[str] | None = None) -> int:
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    p.add_argument("--pair", choices=sorted(PAIRS), default="beside")
     add_city_args(p, 30.0)
     p.add_argument("--out", type=Path)
     args = p.parse_args(argv)
     with guarded_city(args) as (sim, ctl):
-        times = paired(sim, ctl, round(args.window / sim.simulation.getDeltaT()))
+        times = paired(sim, ctl, round(args.window / sim.simulation.getDeltaT()), args.pair)
         driven = len(ctl.driven)
-    emit({"benchmark": "paired_rounds", "machine": machine(), "grid": args.grid,
-          "driven_asked": args.driven, "driven_at_end": driven, "window_s": args.window,
-          "threads": torch.get_num_threads(), **summarise(times)}, args.out)
+    emit({"benchmark": "paired_rounds", "pair": args.pair, "machine": machine(),
+          "grid": args.grid, "driven_asked": args.driven, "driven_at_end": driven,
+          "window_s": args.window, "threads": torch.get_num_threads(),
+          **summarise(times)}, args.out)
     return 0
 
 
