@@ -307,8 +307,10 @@ class KigrasController:
         for vid, car in list(self.driven.items()):
             lane = self.sim.vehicle.getLaneID(vid)
             edge = lane.rsplit("_", 1)[0]  # getRoadID, internal edges too (":J0_0_0")
-            if edge in car.route[car.route_index:]:
+            try:  # on the rest of its route: where (no slice of the route every step)
                 car.route_index = car.route.index(edge, car.route_index)
+            except ValueError:
+                pass
             cause = release_cause(self.sim, vid, lane, edge == car.route[-1], car.width,
                                   car.route_step, self.takeover, caches)
             if cause is not None:

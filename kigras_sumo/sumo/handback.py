@@ -27,9 +27,12 @@ def release_cause(sim, vid: str, lane: str, arrived: bool, width: float,
         return "offroad"
     if arrived:
         return "route_end"
-    if takeover.stuck_s and stuck(sim, vid, takeover.stuck_s):
+    if not (takeover.stuck_s or takeover.lane_end_s):
+        return None
+    waiting = sim.vehicle.getWaitingTime(vid)  # read once: both rules ask, every step
+    if takeover.stuck_s and stuck(sim, vid, takeover.stuck_s, waiting):
         return "stuck"
-    if takeover.lane_end_s and sim.vehicle.getWaitingTime(vid) >= takeover.lane_end_s \
+    if takeover.lane_end_s and waiting >= takeover.lane_end_s \
             and lane_end(sim, vid, route_step, caches[1], lane) < LANE_END_REACH_M:
         return "lane_end"
     return None

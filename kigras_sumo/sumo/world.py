@@ -265,10 +265,12 @@ def leads_to_edges(sim, lane: str, cache: dict[str, set[str]]) -> set[str]:
     return cache[lane]
 
 
-def stuck(sim, vid: str, after_s: float) -> bool:
+def stuck(sim, vid: str, after_s: float, waiting_s: float | None = None) -> bool:
     """Whether ``vid`` has stood for ``after_s`` seconds, and not before a red or yellow
-    light: a deadlock a learned driver will not leave (two boxes locked at a junction)."""
-    if sim.vehicle.getWaitingTime(vid) < after_s:
+    light: a deadlock a learned driver will not leave (two boxes locked at a junction).
+    ``waiting_s``: its getWaitingTime if the caller has read it."""
+    waiting = sim.vehicle.getWaitingTime(vid) if waiting_s is None else waiting_s
+    if waiting < after_s:
         return False
     return next_signal(sim, vid) not in tuple(STOP_STATES + YELLOW_STATES)
 
