@@ -29,8 +29,8 @@ from pathlib import Path
 import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from bench_cosim import ROOT, make_city  # noqa: E402
 from bench_kinematics import emit, machine  # noqa: E402
+from guarded_city import warm_city  # noqa: E402
 
 MODES = ("plain", "attached")
 
@@ -79,20 +79,10 @@ def summarise(times: dict, skip: int = 1) -> dict:
 
 def run(args: argparse.Namespace) -> dict:
     """The city, warmed up, with a gated takeover-0 controller; the paired blocks."""
-    import libsumo as sim
-
-    from kigras_sumo.data.sumo_network import read_network
-    from kigras_sumo.load import load_model
     from kigras_sumo.sumo.controller import KigrasController, TakeoverConfig
     from kigras_sumo.sumo.listener import add_listener
-    from kigras_sumo.sumo.run import COLLISIONS, sublane_args
 
-    cfg = make_city(ROOT / "out" / "bench_city" / f"grid{args.grid}", args.grid, args.period)
-    net, model = read_network(cfg.parent / "city.net.xml"), load_model(None)
-    sim.start(["sumo", "-c", str(cfg), "--seed", "0", *COLLISIONS, *sublane_args(args.sublane)])
-    try:
-        while sim.simulation.getTime() < args.warmup - 1e-9:
-            sim.simulationStep()
+    with warm_city(args) as (sim, net, model):
         ctl = KigrasController(sim, model, net, TakeoverConfig(fraction=0.0, junctions="sumo"))
         gate = Gate(ctl)
         add_listener(sim, gate)
@@ -104,8 +94,6 @@ def run(args: argparse.Namespace) -> dict:
         vehicles = sim.vehicle.getIDCount()
         ctl.detach()
         sim.simulationStep()  # the listener answers False: SUMO drops it
-    finally:
-        sim.close()
     return {"vehicles_in_network_at_end": vehicles, "driven": len(ctl.driven),
             "selected": sum(ctl.selected.values()), **summarise(times)}
 

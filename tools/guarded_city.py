@@ -1,5 +1,6 @@
-"""The bench city with the guarded controller attached, for the tools that time its rounds
-(``paired_rounds.py``, ``round_parts.py``): their shared options and setup."""
+"""The bench city warmed up, with the guarded controller attached, for the tools that time
+its rounds (``paired_rounds.py``, ``round_parts.py``, ``bench_attach.py``): their shared
+options and setup."""
 
 from __future__ import annotations
 
@@ -21,17 +22,14 @@ def add_city_args(p: argparse.ArgumentParser, window: float) -> None:
 
 
 @contextmanager
-def guarded_city(args: argparse.Namespace) -> Iterator[tuple]:
-    """``(sim, controller)``: ``bench_cosim.py``'s city (the same cached network, demand and
-    warm-up) with a guarded controller driving up to ``args.driven`` cars, junctions by
-    SUMO, 5 s after attaching (takeover needs 1 s of history); detached and closed after."""
+def warm_city(args: argparse.Namespace) -> Iterator[tuple]:
+    """``(sim, net, model)``: ``bench_cosim.py``'s city (the same cached network, demand,
+    seed and collision options, ``args.sublane``) warmed up in plain SUMO for
+    ``args.warmup`` s, and the shipped model; closed after."""
     import libsumo as sim
 
-    import kigras_sumo.sumo.controller as controller
     from kigras_sumo.data.sumo_network import read_network
-    from kigras_sumo.guard import GuardConfig
     from kigras_sumo.load import load_model
-    from kigras_sumo.sumo.listener import add_listener
     from kigras_sumo.sumo.run import COLLISIONS, sublane_args
 
     cfg = make_city(ROOT / "out" / "bench_city" / f"grid{args.grid}", args.grid, args.period)
@@ -40,6 +38,21 @@ def guarded_city(args: argparse.Namespace) -> Iterator[tuple]:
     try:
         while sim.simulation.getTime() < args.warmup - 1e-9:
             sim.simulationStep()
+        yield sim, net, model
+    finally:
+        sim.close()
+
+
+@contextmanager
+def guarded_city(args: argparse.Namespace) -> Iterator[tuple]:
+    """``(sim, controller)``: the warmed-up city (:func:`warm_city`) with a guarded
+    controller driving up to ``args.driven`` cars, junctions by SUMO, 5 s after attaching
+    (takeover needs 1 s of history); detached and closed after."""
+    import kigras_sumo.sumo.controller as controller
+    from kigras_sumo.guard import GuardConfig
+    from kigras_sumo.sumo.listener import add_listener
+
+    with warm_city(args) as (sim, net, model):
         ctl = controller.KigrasController(sim, model, net, controller.TakeoverConfig(
             fraction=1.0, capacity=args.driven, junctions="sumo"), guard=GuardConfig())
         add_listener(sim, ctl)
@@ -47,5 +60,3 @@ def guarded_city(args: argparse.Namespace) -> Iterator[tuple]:
             sim.simulationStep()
         yield sim, ctl
         ctl.detach()
-    finally:
-        sim.close()
