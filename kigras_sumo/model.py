@@ -260,7 +260,7 @@ class KigrasModel(nn.Module):
         counts (agents and map pieces: each chunk is trimmed to its own busiest row): the
         same result as one pass, measured 10–15 % faster on two cores from 256 sequences
         on (as fast at 128); else the batch whole. By agents alone, the chunks of
-        ``bench_cosim``'s city (405 cars) ran 36,844 token rows for the 29,781 its rows
+        a 500-car decision on ``bench_cosim``'s city ran 36,844 token rows for the 29,781 its rows
         hold; by agents and map pieces 32,620 (map pieces are 46–64 a car there)."""
         n = b.prev.numel()
         if (torch.is_grad_enabled() or b.prev.shape[1] != 1
