@@ -105,8 +105,7 @@ class StepBatch:
 
 def _used(mask: torch.Tensor) -> int:
     """1 + the last slot (last axis of ``mask`` (B, T, K)) valid anywhere; at least 1."""
-    used = mask.reshape(-1, mask.shape[-1]).any(0).nonzero()
-    return int(used[-1]) + 1 if len(used) else 1
+    return max(int(_width(mask).max()), 1) if mask.numel() else 1
 
 
 def _width(mask: torch.Tensor) -> torch.Tensor:
