@@ -108,6 +108,15 @@ def _used(mask: torch.Tensor) -> int:
     return max(int(_width(mask).max()), 1) if mask.numel() else 1
 
 
+def chunks_in_order(b: StepBatch, order: torch.Tensor, size: int
+                    ) -> tuple[list[StepBatch], Callable]:
+    """The sequences of ``b`` in ``order`` (a permutation of its B rows), in chunks of
+    ``size``, and ``join``: the per-chunk results (each (n, …)) back in batch order."""
+    chunks = [StepBatch(**{k: v[order[r]] for k, v in b.__dict__.items()})
+              for r in row_blocks(len(order), size)]
+    return chunks, lambda parts: torch.cat(parts)[order.argsort()]
+
+
 def _width(mask: torch.Tensor) -> torch.Tensor:
     """(B,) long: 1 + the last valid slot of each sequence of ``mask`` (B, T, K), over its
     steps (0 if none) — the slots a chunk trimmed to this sequence keeps."""
@@ -266,9 +275,7 @@ class KigrasModel(nn.Module):
                 or n <= self.INFERENCE_CHUNK * workers):
             return [b], lambda parts: parts[0]
         order = (_width(b.agent_mask) + _width(b.map_mask)).argsort(stable=True)
-        chunks = [StepBatch(**{k: v[order[r]] for k, v in b.__dict__.items()})
-                  for r in row_blocks(n, self.INFERENCE_CHUNK)]
-        return chunks, lambda parts: torch.cat(parts)[order.argsort()]
+        return chunks_in_order(b, order, self.INFERENCE_CHUNK)
 
     def fuse(self, b: StepBatch) -> torch.Tensor:
         """Scene tokens (B, T, d) of the batch in one pass (:meth:`encode` may split it)."""

@@ -38,8 +38,8 @@ from bench_kinematics import emit, machine  # noqa: E402
 from guarded_city import add_city_args, guarded_city  # noqa: E402
 
 import kigras_sumo.sumo.controller as controller  # noqa: E402
-from kigras_sumo.model import StepBatch  # noqa: E402
-from kigras_sumo.parallel import beside_map, row_blocks, thread_map  # noqa: E402
+from kigras_sumo.model import StepBatch, chunks_in_order  # noqa: E402
+from kigras_sumo.parallel import beside_map, thread_map  # noqa: E402
 
 PAIRS = {"beside": ("sequential", "beside"), "chunk_order": ("agents", "tokens")}
 
@@ -54,10 +54,8 @@ def _by_agents(model, b: StepBatch, workers: int):
     n = b.prev.numel()
     if n <= model.INFERENCE_CHUNK * workers:
         return [b], lambda parts: parts[0]
-    order = b.agent_mask.sum((1, 2)).argsort(stable=True)
-    chunks = [StepBatch(**{k: v[order[r]] for k, v in b.__dict__.items()})
-              for r in row_blocks(n, model.INFERENCE_CHUNK)]
-    return chunks, lambda parts: torch.cat(parts)[order.argsort()]
+    return chunks_in_order(b, b.agent_mask.sum((1, 2)).argsort(stable=True),
+                           model.INFERENCE_CHUNK)
 
 
 def choose(ctl, pair: str, mode: str) -> None:
