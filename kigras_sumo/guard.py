@@ -44,7 +44,7 @@ from kigras_sumo.constants import DT_MODEL
 from kigras_sumo.lane_fence import fence_mask
 from kigras_sumo.leaders import leader_ahead, red_ahead, safe_speed, traffic_near
 from kigras_sumo.parallel import row_blocks, row_workers, thread_map
-from kigras_sumo.route_guard import curve_speed, off_route, segments_in_reach
+from kigras_sumo.route_guard import curve_speed, off_route
 from kigras_sumo.side_guard import box_shapes, steering_counts
 from kigras_sumo.tokens import TokenSet
 
@@ -147,12 +147,15 @@ def hard_lateral(ts: TokenSet, cfg: GuardConfig, vocab: ActionVocab = ActionVoca
     """(B, J) bool, the yaw rates the hard lateral rules remove — the carriageway fence
     (``fence`` as :func:`guard_rows`') and route keeping, the fence alone where together
     they leave nothing; None: both off. They read the target and the map only, not the
-    other boxes: the second look (:mod:`kigras_sumo.joint_guard`) reuses them."""
-    # rows in order of their route segments: a block pads to its busiest row (measured on
-    # the 367-car capture of bench_cosim's city, one thread: 39 → 30 ms, the same masks)
-    order = (np.argsort(segments_in_reach(ts, cfg.route_margin_m, cfg.route_horizon_s),
-                        kind="stable") if cfg.keep_route else np.arange(len(ts.agent_mask)))
-    return _in_blocks(lambda r: _hard_rows(ts.rows(r), cfg, vocab, take_rows(fence, r)), order)
+    other boxes: the second look (:mod:`kigras_sumo.joint_guard`) reuses them. Each rule
+    runs on the whole batch (route keeping blocks its rows itself, in order of their route
+    segments)."""
+    w = vocab.yaw_rate_values
+    fenced = (fence_mask(*fence, ts.agent_velocity[:, 0, 0].astype(np.float64), w)
+              if fence is not None and cfg.lane_fence else None)
+    off = (off_route(ts, w, cfg.route_margin_m, cfg.route_heading_deg, cfg.route_horizon_s,
+                     cfg.route_tolerance_m) if cfg.keep_route else None)
+    return _first_wins(fenced, off)
 
 
 @dataclass(frozen=True)
@@ -226,7 +229,7 @@ def unsafe_rows(ts: TokenSet, cfg: GuardConfig, vocab: ActionVocab = ActionVocab
     v = ts.agent_velocity[:, 0, 0].astype(np.float64)
     shapes = box_shapes(ts)  # every rule's view of the boxes, computed once
     if own is None:
-        own = OwnRules(_hard_rows(ts, cfg, vocab, fence), _curve(ts, cfg))
+        own = OwnRules(hard_lateral(ts, cfg, vocab, fence), _curve(ts, cfg))
     # the rules per acceleration (B, Na) and per yaw rate (B, Nw), met once in (B, Na, Nw)
     per_accel = _longitudinal(ts, v, cfg, vocab, leaders, shapes, own.curve,
                               torch.as_tensor(vocab.accel_values)[None])
@@ -266,17 +269,6 @@ def surely_kept(ts: TokenSet, cfg: GuardConfig, vocab: ActionVocab, act: torch.T
         pair = np.stack([w[j.numpy()], np.full(len(j), w[np.abs(w).argmin()])], 1)  # (B, 2)
         ok &= steering_counts(ts, pair, cfg.steer_margin_m, shapes, straight=1)[:, 0] == 0
     return ok
-
-
-def _hard_rows(ts: TokenSet, cfg: GuardConfig, vocab: ActionVocab,
-               fence: tuple[np.ndarray, ...] | None) -> torch.Tensor | None:
-    """:func:`hard_lateral` of one block of rows."""
-    w = vocab.yaw_rate_values
-    fenced = (fence_mask(*fence, ts.agent_velocity[:, 0, 0].astype(np.float64), w)
-              if fence is not None and cfg.lane_fence else None)
-    off = (off_route(ts, w, cfg.route_margin_m, cfg.route_heading_deg, cfg.route_horizon_s,
-                     cfg.route_tolerance_m) if cfg.keep_route else None)
-    return _first_wins(fenced, off)
 
 
 def _longitudinal(ts: TokenSet, v: np.ndarray, cfg: GuardConfig, vocab: ActionVocab,

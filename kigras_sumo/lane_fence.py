@@ -48,11 +48,17 @@ def lateral_drift(rel_heading: np.ndarray, speed: np.ndarray, yaw_rates: np.ndar
     th, v = rel_heading[:, None, None], speed[:, None, None]
     w = yaw_rates[None, :, None]
     held = t if hold_s is None else np.minimum(t, hold_s)
+    turns = np.unique(held)  # how long each turn lasts, once each: the arcs of a turn held
+    # for one decision are the same at every instant after it (a third of the sines)
     turning = np.abs(w) > 1e-6
     safe_w = np.where(turning, w, 1.0)
-    arc = v * np.where(turning, (np.cos(th) - np.cos(th + safe_w * held)) / safe_w,
-                       held * np.sin(th))
-    return arc + v * (t - held) * np.sin(th + w * held)
+    arc = v * np.where(turning, (np.cos(th) - np.cos(th + safe_w * turns)) / safe_w,
+                       turns * np.sin(th))
+    heading = np.sin(th + w * turns)  # (B, J, U) sideways part of the heading reached
+    if len(turns) < len(held):
+        at = np.searchsorted(turns, held)
+        arc, heading = arc[..., at], heading[..., at]
+    return arc + v * (t - held) * heading
 
 
 def fence_mask(room_left: np.ndarray, room_right: np.ndarray, rel_heading: np.ndarray,

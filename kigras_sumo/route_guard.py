@@ -25,12 +25,13 @@ Costs B · 63 yaw rates · checkpoints · route segments distances, in torch.
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass
 
 import numpy as np
 import torch
 
 from kigras_sumo.constants import DT_MODEL
-from kigras_sumo.parallel import row_blocks
+from kigras_sumo.parallel import row_blocks, row_workers, thread_map
 from kigras_sumo.tokens import TokenSet
 from kigras_sumo.types import MapType
 
@@ -50,50 +51,72 @@ def _in_reach(ts: TokenSet, reach: np.ndarray) -> np.ndarray:
 
 def _reach(ts: TokenSet, margin_m: float, horizon_s: float) -> np.ndarray:
     """(B,) m: how far route keeping looks for route segments around each target."""
-    half_len = np.abs(ts.agent_vectors[:, 0, :, 0]).max(-1).astype(np.float64)
-    speed = np.maximum(ts.agent_velocity[:, 0, 0].astype(np.float64), 0.0)
-    return speed * horizon_s + half_len + margin_m + 5.0
+    return _speed(ts) * horizon_s + _half_length(ts) + margin_m + 5.0
 
 
-def segments_in_reach(ts: TokenSet, margin_m: float, horizon_s: float) -> np.ndarray:
-    """(B,) int, the route segments each target's route keeping computes with — its
-    cost: rows of similar counts share a block well (:func:`route_violation` pads a
-    block to its busiest row)."""
-    return _in_reach(ts, _reach(ts, margin_m, horizon_s)).sum(1)
+def _speed(ts: TokenSet) -> np.ndarray:
+    """(B,) float64 m/s, each target's speed (≥ 0)."""
+    return np.maximum(ts.agent_velocity[:, 0, 0].astype(np.float64), 0.0)
 
 
-def route_segments(ts: TokenSet, reach: np.ndarray) -> tuple[torch.Tensor, ...]:
-    """The on-route centre-line vectors of each target within ``reach`` (B,) m of it,
-    compacted: start points (B, S, 2), direction vectors (B, S, 2), mask (B, S) and which
-    end where the lane known stops (B, S) bool (:func:`_open_ends`); frames are the
-    targets' own (m)."""
+def _half_length(ts: TokenSet) -> np.ndarray:
+    """(B,) float64 m, each target's half length (its box's farthest x)."""
+    return np.abs(ts.agent_vectors[:, 0, :, 0]).max(-1).astype(np.float64)
+
+
+@dataclass(frozen=True)
+class RouteSegments:
+    """The on-route centre-line vectors of B targets within their reach, compacted to the
+    front of S columns (S: the most any target has, at least 1), in each target's frame:
+    start points (B, S, 2) and direction vectors (B, S, 2) m float32, mask (B, S) bool,
+    and which end where the lane known stops (B, S) bool (:func:`_open_ends`)."""
+
+    start: torch.Tensor
+    direction: torch.Tensor
+    mask: torch.Tensor
+    open_end: torch.Tensor
+
+    def rows(self, rows: np.ndarray) -> RouteSegments:
+        """Those ``rows`` (B',) int, trimmed to their own most segments."""
+        r = torch.from_numpy(rows)
+        s = max(int(self.mask[r].sum(1).max()), 1) if len(rows) else 1
+        return RouteSegments(*(x[r, :s] for x in (self.start, self.direction, self.mask,
+                                                 self.open_end)))
+
+
+def route_segments(ts: TokenSet, reach: np.ndarray) -> RouteSegments:
+    """The :class:`RouteSegments` of each target within ``reach`` (B,) m of it."""
     b, m, v, _ = ts.map_vectors.shape
     seg = ts.map_vectors.reshape(b, m * v, 4)
     keep = _in_reach(ts, reach)
     s = max(int(keep.sum(1).max(initial=0)), 1)
     order = np.argsort(~keep, axis=1, kind="stable")[:, :s]
-    seg = torch.from_numpy(np.take_along_axis(seg, order[..., None], 1).astype(np.float32))
+    seg = torch.from_numpy(seg[np.arange(b)[:, None], order].astype(np.float32, copy=False))
     mask = torch.from_numpy(np.take_along_axis(keep, order, 1))
     open_end = torch.from_numpy(np.take_along_axis(_open_ends(ts), order, 1)) & mask
-    return seg[..., :2], seg[..., 2:] - seg[..., :2], mask, open_end
+    return RouteSegments(seg[..., :2], seg[..., 2:] - seg[..., :2], mask, open_end)
 
 
 def _open_ends(ts: TokenSet) -> np.ndarray:
     """(B, M·V) bool: the last vector of each on-route centre-line piece where no other
     such piece of the tokens begins within 0.5 m of its end — where the lane known ahead
-    stops (the tokens' pieces run out, or the route ends)."""
+    stops (the tokens' pieces run out, or the route ends). Computed on the route's pieces
+    only, compacted (a fifth of the pieces on bench_cosim's city: 64 → 12–24 a target)."""
     b, m, v, _ = ts.map_vectors.shape
-    valid = ts.vector_mask  # (B, M, V), a prefix of each piece
-    route = ts.map_on_route & (ts.map_type == MapType.LANE_CENTRE) & valid[..., 0]  # (B, M)
-    n = np.maximum(valid.sum(-1), 1) - 1  # each piece's last vector
-    end = np.take_along_axis(ts.map_vectors, n[..., None, None], 2)[:, :, 0, 2:]  # (B, M, 2)
-    start = np.where(route[..., None], ts.map_vectors[:, :, 0, :2], np.inf)  # (B, M, 2)
-    dx = end[:, :, None, 0] - start[:, None, :, 0]  # (B, M, M): piece i's end − j's start
+    route = ts.map_on_route & (ts.map_type == MapType.LANE_CENTRE) & ts.vector_mask[..., 0]
+    cols = np.argsort(~route, axis=1, kind="stable")[:, :max(int(route.sum(1).max(initial=0)), 1)]
+    at = (np.arange(b)[:, None], cols)  # row-wise gathers by fancy index (take_along_axis
+    # over the (B, M, V, 4) array is 5× slower)
+    vec, on = ts.map_vectors[at], route[at]  # (B, R, V, 4), (B, R): the route's, padding
+    n = np.maximum(ts.vector_mask[at].sum(-1), 1) - 1
+    end = np.take_along_axis(vec, n[..., None, None], 2)[:, :, 0, 2:]  # (B, R, 2) last ends
+    start = np.where(on[..., None], vec[:, :, 0, :2], np.inf)  # (B, R, 2)
+    dx = end[:, :, None, 0] - start[:, None, :, 0]  # (B, R, R): piece i's end − j's start
     dy = end[:, :, None, 1] - start[:, None, :, 1]
     continued = (dx * dx + dy * dy < 0.25).any(-1)  # another route piece begins there
-    last = np.zeros((b, m, v), bool)
-    np.put_along_axis(last, n[..., None], (route & ~continued)[..., None], 2)
-    return last.reshape(b, m * v)
+    last = np.zeros((b, m * v), bool)
+    np.put_along_axis(last, cols * v + n, on & ~continued, 1)  # padding: writes False
+    return last
 
 
 def arc_checkpoints(speed: np.ndarray, half_length: np.ndarray, yaw_rates: np.ndarray,
@@ -119,29 +142,34 @@ def arc_checkpoints(speed: np.ndarray, half_length: np.ndarray, yaw_rates: np.nd
 ROW_BLOCK = 32  # targets per pass: (block, J·K, S) tensors stay in the caches, and S is
 # the block's own most segments (measured on 386 SUMO city cars, one thread: 129 ms in one
 # pass, 71 ms in blocks of 32; the same results to the bit)
+SPLIT_ROWS = 64  # targets per thread at least: fewer run on one thread
 
 
 def route_violation(ts: TokenSet, yaw_rates: np.ndarray, margin_m: float, heading_deg: float,
-                    horizon_s: float) -> tuple[torch.Tensor, torch.Tensor]:
+                    horizon_s: float, block: int = ROW_BLOCK
+                    ) -> tuple[torch.Tensor, torch.Tensor]:
     """Per target and yaw rate: how far (m) the worst checkpoint lies beyond ``margin_m``
     of a same-direction route centre line, (B, J) float32 ≥ 0; and whether the target has
-    any route segment in its tokens, (B,) bool. Targets are checked ROW_BLOCK at a time."""
-    b = len(ts.map_mask)
-    if b <= ROW_BLOCK:
-        return _violation(ts, yaw_rates, margin_m, heading_deg, horizon_s)
-    parts = [_violation(ts.rows(r), yaw_rates, margin_m, heading_deg, horizon_s)
-             for r in row_blocks(b, ROW_BLOCK)]
-    return torch.cat([v for v, _ in parts]), torch.cat([h for _, h in parts])
+    any route segment in its tokens, (B,) bool. The segments and the arcs are found for
+    the batch at once; the distances ``block`` targets at a time, in order of their
+    segment counts (a block pads to its busiest row), the blocks spread over torch's
+    threads — each target's result depends on its own row only."""
+    segs = route_segments(ts, _reach(ts, margin_m, horizon_s))
+    points, heads = arc_checkpoints(_speed(ts), _half_length(ts), yaw_rates, horizon_s)
+    order = np.argsort(segs.mask.sum(1).numpy(), kind="stable")
+    blocks = [order[r] for r in row_blocks(len(order), block)] or [order]
+    parts = thread_map(lambda r: _violation(points[r], heads[r], segs.rows(r), margin_m,
+                                            heading_deg), blocks,
+                       row_workers(len(order), SPLIT_ROWS))
+    back = torch.from_numpy(np.argsort(order))
+    return torch.cat([v for v, _ in parts])[back], torch.cat([h for _, h in parts])[back]
 
 
-def _violation(ts: TokenSet, yaw_rates: np.ndarray, margin_m: float, heading_deg: float,
-               horizon_s: float) -> tuple[torch.Tensor, torch.Tensor]:
-    """:func:`route_violation` of the targets of ``ts`` in one pass."""
-    ego = ts.agent_vectors[:, 0, :, :2]
-    half_len = np.abs(ego[..., 0]).max(-1).astype(np.float64)
-    speed = np.maximum(ts.agent_velocity[:, 0, 0].astype(np.float64), 0.0)
-    start, direction, mask, open_end = route_segments(ts, _reach(ts, margin_m, horizon_s))
-    points, heads = arc_checkpoints(speed, half_len, yaw_rates, horizon_s)
+def _violation(points: torch.Tensor, heads: torch.Tensor, segs: RouteSegments,
+               margin_m: float, heading_deg: float) -> tuple[torch.Tensor, torch.Tensor]:
+    """:func:`route_violation` of B targets in one pass: their checkpoints ``points``
+    (B, J, K, 2) and ``heads`` (B, J, K) (:func:`arc_checkpoints`), their ``segs``."""
+    start, direction, mask, open_end = segs.start, segs.direction, segs.mask, segs.open_end
     b, j, k, _ = points.shape
     length = direction.norm(dim=-1).clamp_min(1e-6)  # (B, S)
     ux, uy = direction[..., 0] / length, direction[..., 1] / length

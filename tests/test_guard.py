@@ -271,11 +271,11 @@ def test_a_batch_guarded_on_two_threads_is_guarded_as_in_one_pass():
     assert torch.equal(split[0], whole[0]) and torch.equal(split[1], whole[1])
     assert 0 < torch.isinf(whole[0]).float().mean() < 1  # the guard had work to do
     # the hard lateral rules computed apart (as the second look reuses them): the same
-    hard = hard_lateral(ts, GuardConfig(), VOCAB)  # its rows in order of route segments
+    hard = hard_lateral(ts, GuardConfig(), VOCAB)  # route keeping's rows by their segments
     assert hard is not None and bool(hard.any())
-    from kigras_sumo.route_guard import segments_in_reach
+    from kigras_sumo.route_guard import _reach, route_segments
 
-    counts = segments_in_reach(ts, 1.6, 1.5)
+    counts = route_segments(ts, _reach(ts, 1.6, 1.5)).mask.sum(1).numpy()
     assert (np.argsort(counts, kind="stable") != np.arange(n)).any()  # a real reordering
     own = own_rules(ts, GuardConfig(), VOCAB)
     again = guard_logits(logits, ts, GuardConfig(), VOCAB, leaders, own=own)
@@ -283,13 +283,47 @@ def test_a_batch_guarded_on_two_threads_is_guarded_as_in_one_pass():
 
 
 def test_route_keeping_in_blocks_of_targets_equals_one_pass():
-    from kigras_sumo.route_guard import ROW_BLOCK, _violation, route_violation
+    from kigras_sumo.route_guard import ROW_BLOCK, route_violation
 
     ts = _crowd(2 * ROW_BLOCK + 5, np.random.default_rng(1), 0.3)
     args = (VOCAB.yaw_rate_values, 1.6, 30.0, 1.5)
-    blocks, whole = route_violation(ts, *args), _violation(ts, *args)
+    blocks, whole = route_violation(ts, *args), route_violation(ts, *args, block=len(ts.map_mask))
     assert torch.equal(blocks[0], whole[0]) and torch.equal(blocks[1], whole[1])
     assert (whole[0] > 0).any() and (whole[0] == 0).any()  # some yaw rates leave the route
+
+
+def _open_ends_over_all_pieces(ts):
+    """Route keeping's open ends as first written: every piece's end against every route
+    piece's start, (B, M, M) — the reference of the compacted form."""
+    from kigras_sumo.types import MapType
+
+    b, m, v, _ = ts.map_vectors.shape
+    valid = ts.vector_mask
+    route = ts.map_on_route & (ts.map_type == MapType.LANE_CENTRE) & valid[..., 0]
+    n = np.maximum(valid.sum(-1), 1) - 1
+    end = np.take_along_axis(ts.map_vectors, n[..., None, None], 2)[:, :, 0, 2:]
+    start = np.where(route[..., None], ts.map_vectors[:, :, 0, :2], np.inf)
+    dx = end[:, :, None, 0] - start[:, None, :, 0]
+    dy = end[:, :, None, 1] - start[:, None, :, 1]
+    continued = (dx * dx + dy * dy < 0.25).any(-1)
+    last = np.zeros((b, m, v), bool)
+    np.put_along_axis(last, n[..., None], (route & ~continued)[..., None], 2)
+    return last.reshape(b, m * v)
+
+
+def test_open_ends_from_the_route_pieces_alone_equal_those_over_all_pieces():
+    from dataclasses import replace
+
+    from kigras_sumo.route_guard import _open_ends
+
+    rng = np.random.default_rng(2)
+    ts = _crowd(40, rng, 0.3)
+    some = replace(ts, map_on_route=ts.map_on_route & (rng.random(ts.map_on_route.shape) < 0.6))
+    for case in (ts, some):
+        found = _open_ends(case)
+        np.testing.assert_array_equal(found, _open_ends_over_all_pieces(case))
+        assert found.any()  # the lanes known stop somewhere
+    assert (_open_ends(some) & ~_open_ends(ts)).any()  # a piece left off the route opens one
 
 
 def test_near_a_diverge_the_lanes_two_changes_from_the_route_are_off_it():
