@@ -101,10 +101,11 @@ class GuardConfig:
                              "cut_in_s ≥ 0, far_view_m ≥ 0")
 
 
-BLOCK_ROWS = 64  # targets per pass: the rules' (block, yaw rates, boxes or segments, steps)
-# tensors stay in the caches, and each block pads to its own most boxes / route segments
-# (measured on 386 SUMO city cars, one thread, with route keeping in blocks of 32: the guard
-# 280 → 211 ms in blocks of 64, 235 ms in blocks of 32 — a block costs some fixed work)
+BLOCK_ROWS = 160  # targets per pass at most: the rules' (block, yaw rates, boxes, steps)
+# tensors, each block padded to its own busiest row, against a fixed cost of every pass
+# (their hundreds of small operations). Measured on the 405-car capture of bench_cosim's
+# city, one thread, the page faults of large temporaries gone (allocator.py), the first
+# look's mask: blocks of 64 by boxes 52 ms, of 135 by open yaw rates 37 (the same masks)
 SPLIT_ROWS = 64  # targets per thread at least: smaller batches run on one thread
 
 
@@ -127,11 +128,12 @@ def guard_mask(ts: TokenSet, cfg: GuardConfig, vocab: ActionVocab = ActionVocab(
     only its own row: the same result as one pass). The rules read the tokens, ``leaders``
     and ``fence``, never the model's logits: a caller may compute them while the model
     runs (:func:`~kigras_sumo.parallel.beside_map`)."""
-    # rows in order of their boxes: a block pads to its busiest row (measured on the
-    # 367-car capture of bench_cosim's city, one thread: 66 → 56 ms, the same masks)
+    # rows in order of their work: a block pads to its busiest row — the yaw rates the hard
+    # rules leave open, the steering's (known with ``own``), else the boxes
+    work = ts.agent_mask.sum(1) if own is None or own.hard is None else (~own.hard).sum(1)
     return _in_blocks(lambda r: unsafe_rows(
         ts.rows(r), cfg, vocab, take_rows(leaders, r), take_rows(fence, r),
-        None if own is None else own.rows(r)), np.argsort(ts.agent_mask.sum(1), kind="stable"))
+        None if own is None else own.rows(r)), np.argsort(np.asarray(work), kind="stable"))
 
 
 def apply_mask(logits: torch.Tensor, unsafe: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
@@ -186,12 +188,14 @@ def _curve(ts: TokenSet, cfg: GuardConfig) -> np.ndarray | None:
 
 def _in_blocks(fn, order: np.ndarray) -> torch.Tensor | None:
     """``fn(rows)`` (a tensor of those rows, or None: rules off) of the batch's rows taken
-    in ``order`` (B,) int, BLOCK_ROWS at a time and spread over torch's threads
-    (:func:`~kigras_sumo.parallel.thread_map`; one call where the batch is small), put
-    back in batch order."""
+    in ``order`` (B,) int, in even blocks of at most BLOCK_ROWS, as many as a multiple of
+    the threads they are spread over (:func:`~kigras_sumo.parallel.thread_map`; one call
+    where the batch is small), put back in batch order."""
     n = len(order)
-    blocks = [order] if n <= BLOCK_ROWS else [order[r] for r in row_blocks(n, BLOCK_ROWS)]
-    parts = thread_map(fn, blocks, row_workers(n, SPLIT_ROWS))
+    workers = row_workers(n, SPLIT_ROWS)
+    count = workers * -(-n // (BLOCK_ROWS * workers)) if n else 1
+    parts = thread_map(fn, [order[r] for r in row_blocks(n, max(-(-n // count), 1))] or [order],
+                       workers)
     return None if parts[0] is None else torch.cat(parts)[np.argsort(order)]
 
 

@@ -139,9 +139,11 @@ def arc_checkpoints(speed: np.ndarray, half_length: np.ndarray, yaw_rates: np.nd
     return torch.stack([x, y], -1).float(), head.expand(x.shape).float()
 
 
-ROW_BLOCK = 32  # targets per pass: (block, J·K, S) tensors stay in the caches, and S is
+ROW_BLOCK = 48  # targets per pass: (block, S, J·K) tensors stay in the caches, and S is
 # the block's own most segments (measured on 386 SUMO city cars, one thread: 129 ms in one
-# pass, 71 ms in blocks of 32; the same results to the bit)
+# pass, 71 ms in blocks of 32; on the 405- and 300-car captures of the twenty-second
+# session, blocks of 24 / 32 / 48 / 64 / 96: 35.7 / 32.8 / 30.7 / 32.4 / 45.6 and 22.2 /
+# 20.3 / 18.7 / 17.6 / 21.9 ms; the same results to the bit)
 SPLIT_ROWS = 64  # targets per thread at least: fewer run on one thread
 
 
@@ -168,49 +170,63 @@ def route_violation(ts: TokenSet, yaw_rates: np.ndarray, margin_m: float, headin
 def _violation(points: torch.Tensor, heads: torch.Tensor, segs: RouteSegments,
                margin_m: float, heading_deg: float) -> tuple[torch.Tensor, torch.Tensor]:
     """:func:`route_violation` of B targets in one pass: their checkpoints ``points``
-    (B, J, K, 2) and ``heads`` (B, J, K) (:func:`arc_checkpoints`), their ``segs``."""
+    (B, J, K, 2) and ``heads`` (B, J, K) (:func:`arc_checkpoints`), their ``segs``.
+
+    The (B, S, JK) arithmetic in torch, its comparisons in numpy on the same memory: torch
+    2.13's float comparisons run at a tenth of numpy's speed on this CPU, its clamps and
+    minima at three times (measured on 266,112 float32: ``x < 0.5`` 0.30 against 0.03 ms,
+    ``max(x, 0)`` 0.04 against 0.15)."""
     start, direction, mask, open_end = segs.start, segs.direction, segs.mask, segs.open_end
     b, j, k, _ = points.shape
     length = direction.norm(dim=-1).clamp_min(1e-6)  # (B, S)
     ux, uy = direction[..., 0] / length, direction[..., 1] / length
     ax, ay = start[..., 0], start[..., 1]
-    # along / across each segment, as batched matrix products: [x, y, 1] · [u; −a·u]
-    p = torch.cat([points.reshape(b, j * k, 2), torch.ones(b, j * k, 1)], -1)  # (B, JK, 3)
-    along = p @ torch.stack([ux, uy, -(ax * ux + ay * uy)], 1)  # (B, JK, S)
-    across = p @ torch.stack([uy, -ux, -(ax * uy - ay * ux)], 1)
-    past = along - along.clamp(min=torch.zeros_like(length)[:, None], max=length[:, None])
+    # along / across each segment, as batched matrix products: [u; −a·u] · [x, y, 1], laid
+    # out (B, S, JK): the minimum over the segments is one vectorised pass across them
+    p = torch.cat([points.reshape(b, j * k, 2), torch.ones(b, j * k, 1)], -1).transpose(1, 2)
+    along, across = (torch.cat([torch.stack([ux, uy, -(ax * ux + ay * uy)], -1),
+                                torch.stack([uy, -ux, -(ax * uy - ay * ux)], -1)], 1) @ p
+                     ).split(len(ux[0]), 1)  # (B, S, JK) each, from one product
+    past = along - along.clamp_min(0.0).minimum(length[..., None])  # (clamp with tensor
+    # bounds: twice the time)
     dist2 = past.mul_(past).addcmul_(across, across)  # past either end, and across
-    h = heads.reshape(b, j * k, 1)  # same direction: cos(heading − segment's) ≥ cos(limit)
-    cos = torch.cat([torch.cos(h), torch.sin(h)], -1) @ torch.stack([ux, uy], 1)
-    match = (cos >= math.cos(math.radians(heading_deg))).logical_and_(mask[:, None])
-    worst = (torch.where(match, dist2, NO_MATCH ** 2).amin(-1).sqrt() - margin_m).clamp_min(0.0)
-    worst = worst.masked_fill(_past_open_end(along, across, length, match, open_end,
-                                             margin_m), 0.0)
+    # same direction: cos(heading − segment's) ≥ cos(limit); a padding segment's direction
+    # counts as 0 — its cosine 0 is below the limit (< 90°) — so the mask costs no pass
+    limit = math.cos(math.radians(heading_deg))
+    on = mask.to(ux.dtype) if limit > 0.0 else torch.ones_like(ux)
+    h = heads.reshape(b, 1, j * k)
+    other = (torch.stack([ux * on, uy * on], -1) @ torch.cat([torch.cos(h), torch.sin(h)], 1)
+             ).numpy() < limit  # (B, S, JK): no match
+    if limit <= 0.0:
+        other |= ~mask.numpy()[..., None]
+    worst = torch.where(torch.from_numpy(other), NO_MATCH ** 2, dist2).amin(1)
+    worst = (worst.sqrt_() - margin_m).clamp_min_(0.0).numpy()  # (B, JK)
+    worst[_past_open_end(along.numpy(), across.numpy(), length.numpy(), other,
+                         open_end.numpy(), margin_m)] = 0.0
     ends = torch.cat([start, start + direction], 1)  # (B, 2S, 2)
     ahead = torch.cat([mask, mask], 1) & (ends[..., 0] > 0.0)  # the route known ahead:
     coverage = torch.where(ahead, ends.norm(dim=-1), torch.zeros_like(ends[..., 0])).amax(1)
     beyond = points.reshape(b, j * k, 2).norm(dim=-1) > coverage[:, None]  # the route's end
-    worst = torch.where(beyond, torch.zeros_like(worst), worst)
-    return worst.reshape(b, j, k).amax(-1), mask.any(1)
+    worst[beyond.numpy()] = 0.0
+    return torch.from_numpy(worst).reshape(b, j, k).amax(-1), mask.any(1)
 
 
-def _past_open_end(along: torch.Tensor, across: torch.Tensor, length: torch.Tensor,
-                   match: torch.Tensor, open_end: torch.Tensor, margin_m: float
-                   ) -> torch.Tensor:
+def _past_open_end(along: np.ndarray, across: np.ndarray, length: np.ndarray,
+                   other: np.ndarray, open_end: np.ndarray, margin_m: float) -> np.ndarray:
     """(B, P) bool: checkpoints in line with a lane (within ``margin_m`` across a segment
-    it matches, ``along``, ``across``, ``match`` (B, P, S)) past the end of a segment where
+    it matches, ``along``, ``across``, not ``other`` (B, S, P)) past the end of a segment where
     its known pieces stop (``open_end`` (B, S), ``length`` (B, S)) — on the route, as far
     as the tokens tell. Traced on the freeway (seed 24, 290.5 s): every lane's pieces
     stopped at 42 m; straight on, the front bumper's checkpoint at 1.5 s lay 1.9 m past its
     lane's last end — within the coverage, set by a lane 16 m aside —, route keeping
     removed straight on and left only a steer into the next lane, behind a car 13 m/s
     slower; it hit it. Computed on the open ends only (a few per target)."""
-    n = max(int(open_end.sum(1).max()), 1)
-    cols = torch.argsort(open_end.to(torch.int8), dim=1, descending=True, stable=True)[:, :n]
-    pick = lambda x: torch.gather(x, 2, cols[:, None].expand(-1, x.shape[1], -1))  # noqa: E731
-    inside = ((pick(along) > torch.gather(length, 1, cols)[:, None])
-              & (pick(across).abs() <= margin_m) & pick(match))
-    return (inside & torch.gather(open_end, 1, cols)[:, None]).any(-1)
+    n = max(int(open_end.sum(1).max(initial=0)), 1)
+    at = (np.arange(len(open_end))[:, None],
+          np.argsort(~open_end, axis=1, kind="stable")[:, :n])  # the open ends first
+    inside = ((along[at] > length[at][..., None]) & (np.abs(across[at]) <= margin_m)
+              & ~other[at])
+    return (inside & open_end[at][..., None]).any(1)
 
 
 def off_route(ts: TokenSet, yaw_rates: np.ndarray, margin_m: float, heading_deg: float,
