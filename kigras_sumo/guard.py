@@ -139,9 +139,10 @@ def guard_mask(ts: TokenSet, cfg: GuardConfig, vocab: ActionVocab = ActionVocab(
 def apply_mask(logits: torch.Tensor, unsafe: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
     """``logits`` (B, A) with the ``unsafe`` (B, A bool) actions set to −inf, and the
     probability mass (B,) the model had put on them."""
-    unsafe = unsafe.to(logits.device)
-    removed = (torch.softmax(logits.float(), -1) * unsafe).sum(-1)
-    return logits.masked_fill(unsafe, float("-inf")), removed
+    unsafe = unsafe.to(logits.device)  # where, not a product or masked_fill: on the CPU a
+    # third and a half less time (405 × 3,969: 2.1 → 1.5 and 2.7 → 1.5 ms), the same values
+    removed = torch.where(unsafe, torch.softmax(logits.float(), -1), 0.0).sum(-1)
+    return torch.where(unsafe, float("-inf"), logits), removed
 
 
 def hard_lateral(ts: TokenSet, cfg: GuardConfig, vocab: ActionVocab = ActionVocab(),
@@ -237,17 +238,18 @@ def unsafe_rows(ts: TokenSet, cfg: GuardConfig, vocab: ActionVocab = ActionVocab
     # the rules per acceleration (B, Na) and per yaw rate (B, Nw), met once in (B, Na, Nw)
     per_accel = _longitudinal(ts, v, cfg, vocab, leaders, shapes, own.curve,
                               torch.as_tensor(vocab.accel_values)[None])
-    unsafe = _turning_on_the_spot(v, cfg, vocab).view(len(v), vocab.num_accel, -1)
-    unsafe |= per_accel[:, :, None]
+    # met in numpy: torch 2.13's boolean operations on the CPU take several times as long
+    unsafe = _turning_on_the_spot(v, cfg, vocab).numpy().reshape(len(v), vocab.num_accel, -1)
+    unsafe |= per_accel.numpy()[:, :, None]
     lateral = _lateral(ts, cfg, vocab, shapes, own.hard)
     if lateral is not None:
-        unsafe |= lateral[:, None, :]
-    unsafe = unsafe.view(len(v), -1)  # action id = accel index · num_yaw_rate + yaw index
+        unsafe |= lateral.numpy()[:, None, :]
+    unsafe = unsafe.reshape(len(v), -1)  # action id = accel index · num_yaw_rate + yaw index
     # rules that leave nothing (steering back needs a turn the speed does not allow):
     # brake hard, straight on
     stop = int(vocab.token(0, int(np.abs(vocab.yaw_rate_values).argmin())))
     unsafe[:, stop] &= ~unsafe.all(-1)
-    return unsafe
+    return torch.from_numpy(unsafe)
 
 
 def surely_kept(ts: TokenSet, cfg: GuardConfig, vocab: ActionVocab, act: torch.Tensor,

@@ -82,8 +82,8 @@ def _near_boxes(ts: TokenSet, centre: torch.Tensor, speed: np.ndarray
 
 def _boxes_meet(d: torch.Tensor, heading_a: torch.Tensor, heading_b: torch.Tensor,
                 half_a: tuple[torch.Tensor, ...], half_b: tuple[torch.Tensor, ...],
-                margin_m: float) -> torch.Tensor:
-    """Bool (broadcast shape): whether box b (centre ``d`` (..., 2) from box a's centre,
+                margin_m: float) -> np.ndarray:
+    """Bool (broadcast shape), numpy: whether box b (centre ``d`` (..., 2) from box a's centre,
     heading ``heading_b``) comes within ``margin_m`` of box a (heading ``heading_a``) —
     the separating-axis test of the two rectangles, each grown by ``margin_m`` along both
     of the other's axes (corners square, not rounded). ``half_a``, ``half_b``: (half
@@ -95,9 +95,10 @@ def _boxes_meet(d: torch.Tensor, heading_a: torch.Tensor, heading_b: torch.Tenso
     c, s = (ca * cb + sa * sb).abs(), (sa * cb - ca * sb).abs()  # of a − b
     dx, dy = d[..., 0], d[..., 1]
 
-    def within(cos, sin, reach_x, reach_y) -> torch.Tensor:
-        return (((dx * cos + dy * sin).abs() < reach_x + margin_m)
-                & ((dy * cos - dx * sin).abs() < reach_y + margin_m))
+    def within(cos, sin, reach_x, reach_y) -> np.ndarray:  # the arithmetic in torch, the
+        # comparisons in numpy (torch 2.13's take ten times as long on the CPU)
+        return (((dx * cos + dy * sin).abs().numpy() < (reach_x + margin_m).numpy())
+                & ((dy * cos - dx * sin).abs().numpy() < (reach_y + margin_m).numpy()))
 
     return (within(ca, sa, la + lb * c + wb * s, wa + lb * s + wb * c)
             & within(cb, sb, lb + la * c + wa * s, wb + la * s + wa * c))
@@ -160,17 +161,19 @@ def _gap_acceptance(points: torch.Tensor, heads: torch.Tensor, speed: np.ndarray
     s = sign[:, None, :, None]
     gap = (s * (o[:, None, :, :, 0] - points[:, :, None, :, 0])
            - 0.5 * (length[:, None, :, None] + e_len[:, None, None, None]))
-    passed = gap < -(e_len[:, None] + length)[:, None, :, None]  # gone past by then
+    # the arithmetic in torch, the comparisons in numpy (torch 2.13's: ten times as long)
+    passed = gap.numpy() < (-(e_len[:, None] + length)[:, None, :, None]).numpy()  # gone by
     v = torch.as_tensor(speed, dtype=torch.float32)[:, None, None, None]
     dv = (s * (v * torch.cos(heads)[:, :, None] - vel[:, None, :, None, 0])).clamp_min(0.0)
     need = dv * dv / (2.0 * (gap - MIN_GAP_M).clamp_min(0.1))
-    close = gap < MIN_GAP_M + (s > 0) * DT_MODEL * v
+    close = gap.numpy() < (MIN_GAP_M + (s > 0) * DT_MODEL * v).numpy()
     start = -centre[:, None, :, None, 1]  # (B, 1, n, 1): dy now
-    crossed = torch.cat([start.expand_as(dy[..., :1]), dy[..., :-1]], -1) * dy < 0.0
+    crossed = (torch.cat([start.expand_as(dy[..., :1]), dy[..., :-1]], -1) * dy).numpy() < 0.0
     # crossed: its lane passed between two checkpoints (at 31 m/s, 0.39 rad/s goes 1.5 m
     # sideways in the first 0.5 s and 6 m in the first second: past a car 3.7 m aside)
-    hit = ((dy.abs() < side) | crossed) & ~passed & (close | (need > B_SAFE)) & (s != 0)
-    return hit.sum((-1, -2))
+    hit = (((dy.abs().numpy() < side.numpy()) | crossed) & ~passed
+           & (close | (need.numpy() > B_SAFE)) & (s.numpy() != 0))
+    return torch.from_numpy(hit.sum((-1, -2)))
 
 
 def steering_conflicts(ts: TokenSet, yaw_rates: np.ndarray, margin_m: float,
@@ -251,6 +254,6 @@ def _meetings(points: torch.Tensor, heads: torch.Tensor, speed: np.ndarray,
     other_half = (0.5 * length[:, None, :, None], 0.5 * width[:, None, :, None])
     hit = _boxes_meet(d, heads[:, :, None, :k], heading[:, None, :, None], ego_half, other_half,
                       margin_m).any(-1)  # (B, J, n)
-    hit &= could[:, None, :]
-    ahead = hit[:, [straight]] & ~rear[:, None]  # in the way of going straight: braking's
-    return (hit & ~ahead).sum(-1)
+    hit &= could.numpy()[:, None, :]
+    ahead = hit[:, [straight]] & ~rear.numpy()[:, None]  # in the way of going straight:
+    return torch.from_numpy((hit & ~ahead).sum(-1))  # braking's
