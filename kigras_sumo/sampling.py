@@ -11,7 +11,7 @@ from dataclasses import dataclass
 import numpy as np
 import torch
 
-from kigras_sumo.parallel import row_workers, thread_map
+from kigras_sumo.parallel import row_blocks, row_workers, thread_map
 
 SPLIT_ROWS = 64  # rows per thread at least: fewer are sorted in one call
 
@@ -51,18 +51,35 @@ def _draw(probs: torch.Tensor, gen: torch.Generator | None) -> torch.Tensor:
     return idx
 
 
-def _ascending(probs: torch.Tensor) -> torch.Tensor:
-    """Each row's values sorted ascending: numpy's sort on the CPU (13× faster than
-    torch.sort on 512 × 3,969 here; its rows split over torch's threads — numpy's sort
-    releases the GIL, 2× on two cores), torch's on an accelerator."""
+def _descending(probs: torch.Tensor) -> torch.Tensor:
+    """Each row's values sorted descending: on the CPU numpy's sort of the negated values
+    in place (13× faster than torch.sort on 512 × 3,969 here; its rows split over torch's
+    threads — numpy's sort releases the GIL, 2× on two cores), negated back — the same
+    values as torch's ``sort(...).flip(-1)`` without its two copies; torch's elsewhere."""
     if probs.device.type != "cpu":
-        return probs.sort(dim=-1).values
-    rows = probs.detach().numpy()
-    workers = row_workers(len(rows), SPLIT_ROWS)
-    if workers <= 1:
-        return torch.from_numpy(np.sort(rows, axis=-1))
-    parts = thread_map(lambda r: np.sort(r, axis=-1), np.array_split(rows, workers), workers)
-    return torch.from_numpy(np.concatenate(parts))
+        return probs.sort(dim=-1, descending=True).values
+    out = np.negative(probs.detach().numpy())
+    workers = row_workers(len(out), SPLIT_ROWS)
+    thread_map(lambda r: out[r].sort(axis=-1), row_blocks(len(out), -(-len(out) // workers)),
+               workers)
+    return torch.from_numpy(np.negative(out, out=out))
+
+
+def _lower_bound(cum: np.ndarray, desc: np.ndarray, target: np.ndarray) -> np.ndarray:
+    """``torch.searchsorted(cum - desc, target)`` (B,) of (B, A) rows and (B,) targets,
+    without the (B, A) difference: torch's own binary search (its probes, its test
+    ``!(mid ≥ target)``), the difference formed at the probes only — the same result
+    bit for bit, 12 probes a row instead of a pass over 4,000 entries."""
+    rows = np.arange(len(cum))
+    start = np.zeros(len(cum), np.int64)
+    end = np.full(len(cum), cum.shape[-1], np.int64)
+    while (live := start < end).any():
+        mid = start + ((end - start) >> 1)
+        at = np.minimum(mid, cum.shape[-1] - 1)  # (rows done: any probe)
+        right = live & ~(cum[rows, at] - desc[rows, at] >= target)
+        start = np.where(right, mid + 1, start)
+        end = np.where(live & ~right, mid, end)
+    return start
 
 
 def nucleus_mask(probs: torch.Tensor, p: float) -> torch.Tensor:
@@ -76,10 +93,14 @@ def nucleus_mask(probs: torch.Tensor, p: float) -> torch.Tensor:
     """
     if p >= 1.0:  # all of it (a float cumulative sum may not reach 1 exactly)
         return (probs > 0) | (probs == probs.amax(-1, keepdim=True))  # ≥ 1 per row
-    desc = _ascending(probs).flip(-1)
+    desc = _descending(probs)
     cum = desc.cumsum(-1)
-    before = cum - desc  # (B, A) the mass ahead of each entry: non-decreasing
-    n = torch.searchsorted(before, p * cum[:, -1:]).clamp_min(1)  # (B, 1) entries < p·mass
+    target = p * cum[:, -1:]  # the entries whose mass ahead (cum − desc, non-decreasing) < it
+    if probs.device.type != "cpu":
+        n = torch.searchsorted(cum - desc, target).clamp_min(1)
+    else:
+        n = torch.from_numpy(_lower_bound(cum.numpy(), desc.numpy(), target.numpy()[:, 0])
+                             )[:, None].clamp_min(1)  # (B, 1)
     threshold = desc.gather(-1, n - 1)
     threshold = torch.where(threshold > 0, threshold, desc[:, :1])
     if probs.device.type != "cpu":

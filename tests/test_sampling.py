@@ -72,3 +72,27 @@ def test_sampled_actions_stay_in_the_nucleus_and_follow_it():
     freq = torch.bincount(got[:4000], minlength=3969).float() / 4000
     top = probs.argsort(descending=True)[:5]
     assert torch.allclose(freq[top], (probs / probs.sum())[top], atol=0.03)
+
+
+def test_the_lower_bound_at_the_probes_is_torchs_searchsorted_bit_for_bit():
+    import numpy as np
+
+    from kigras_sumo.sampling import _descending, _lower_bound
+
+    gen = torch.Generator().manual_seed(3)
+    probs = torch.softmax(torch.randn(300, 3969, generator=gen) * 4, -1)
+    probs[:50] = torch.where(torch.rand(50, 3969, generator=gen) < 0.9, 0.0, probs[:50])
+    probs[50:60] = 0.0  # rows without mass
+    probs[60:70, 1::2] = probs[60:70, 0:-1:2]  # ties
+    desc = _descending(probs)
+    assert torch.equal(desc, probs.sort(-1).values.flip(-1))
+    cum = desc.cumsum(-1)
+    for p in (0.05, 0.5, 0.95, 1.0):
+        target = p * cum[:, -1:]
+        found = _lower_bound(cum.numpy(), desc.numpy(), target.numpy()[:, 0])
+        assert np.array_equal(found, torch.searchsorted(cum - desc, target)[:, 0].numpy())
+    # unsorted rows too: the same probes, the same answer
+    rough = torch.rand(40, 100, generator=gen)
+    target = torch.rand(40, 1, generator=gen)
+    found = _lower_bound(rough.numpy(), np.zeros((40, 100), np.float32), target.numpy()[:, 0])
+    assert np.array_equal(found, torch.searchsorted(rough, target)[:, 0].numpy())
