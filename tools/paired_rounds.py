@@ -1,7 +1,8 @@
 """Two ways of running a guarded decision round, paired in one simulation; prints JSON.
 
-    python tools/paired_rounds.py [--pair beside|chunk_order] [--grid 10] [--driven 500]
-                                  [--window 30] [--warmup 400] [--sublane 0.8] [--out F]
+    python tools/paired_rounds.py [--pair beside|chunk_order|against] [--rev REV]
+                                  [--grid 10] [--driven 500] [--window 30] [--warmup 400]
+                                  [--sublane 0.8] [--out F]
 
 On ``bench_cosim.py``'s city (the same cached network, demand, warm-up and attachment,
 ``--guard --junctions sumo``), the controller's decision rounds alternate between two
@@ -15,6 +16,11 @@ ways, ``A`` and ``B``, of the pair asked for:
   order before the twentieth session) against similar agent and map-piece counts
   (``tokens``, the shipped :meth:`~kigras_sumo.model.KigrasModel.encode_chunks`). The same
   scene tokens to 1e-6 (each chunk is trimmed to its own busiest row).
+- ``against``: the guard's first look and guarded draw (``joint_guard.first_look``,
+  ``guarded_sample`` and all they call: the rules, the nucleus draw) of commit ``--rev``
+  (``rev``, imported beside this tree by :mod:`other_tree`) against this tree's
+  (``tree``). Only for commits whose draws are this tree's to the bit — the simulation
+  must be the same either way: check on a capture first (``tools/same_draws.py``).
 
 So one simulation serves both; each round is timed twice — its decision alone, and the
 whole round until the next decision (SUMO's steps and the controller's per-step work
@@ -42,7 +48,9 @@ import kigras_sumo.sumo.controller as controller  # noqa: E402
 from kigras_sumo.model import StepBatch, chunks_in_order  # noqa: E402
 from kigras_sumo.parallel import beside_map, thread_map  # noqa: E402
 
-PAIRS = {"beside": ("sequential", "beside"), "chunk_order": ("agents", "tokens")}
+PAIRS = {"beside": ("sequential", "beside"), "chunk_order": ("agents", "tokens"),
+         "against": ("rev", "tree")}
+GUARD = {"first_look": controller.first_look, "guarded_sample": controller.guarded_sample}
 
 
 def _sequential(fn, chunks, foreground):
@@ -59,17 +67,39 @@ def _by_agents(model, b: StepBatch, workers: int):
                            model.INFERENCE_CHUNK)
 
 
-def choose(ctl, pair: str, mode: str) -> None:
-    """Set the controller up to run its next round the ``mode`` way of ``pair``."""
+def _guard_of(package: str) -> dict:
+    """``first_look`` and ``guarded_sample`` of ``package`` (:func:`other_tree.package_at`),
+    called with the controller's arguments — this tree's dataclasses rebuilt as its own."""
+    import importlib
+
+    from other_tree import converted
+
+    J = importlib.import_module(package + ".joint_guard")
+    c = lambda x: converted(x, package)  # noqa: E731
+
+    def first_look(ts, cfg, vocab, leaders=None, fence=None):
+        return J.first_look(c(ts), c(cfg), c(vocab), leaders, fence)
+
+    def guarded_sample(logits, ts, cfg, vocab, sampling, gen, *rest):
+        return J.guarded_sample(logits, c(ts), c(cfg), c(vocab), c(sampling), gen, *rest)
+    return {"first_look": first_look, "guarded_sample": guarded_sample}
+
+
+def choose(ctl, pair: str, mode: str, other: dict | None = None) -> None:
+    """Set the controller up to run its next round the ``mode`` way of ``pair`` (``other``:
+    the ``against`` pair's functions of the other commit)."""
     if pair == "beside":
         controller.beside_map = beside_map if mode == "beside" else _sequential
+    elif pair == "against":
+        for name, fn in (other if mode == "rev" else GUARD).items():
+            setattr(controller, name, fn)
     elif mode == "agents":
         ctl.model.encode_chunks = lambda b, w: _by_agents(ctl.model, b, w)
     else:
         ctl.model.__dict__.pop("encode_chunks", None)
 
 
-def paired(sim, ctl, steps: int, pair: str = "beside") -> dict:
+def paired(sim, ctl, steps: int, pair: str = "beside", other: dict | None = None) -> dict:
     """Run ``steps`` SUMO steps with rounds alternating between the two ways of ``pair``;
     per way the decision and round times (s), in order."""
     modes = PAIRS[pair]
@@ -85,7 +115,7 @@ def paired(sim, ctl, steps: int, pair: str = "beside") -> dict:
             ended["round"].append(now - state["start"])
             ended["faults"].append(faults - state["faults"])
         state["start"], state["faults"] = now, faults
-        choose(ctl, pair, mode)
+        choose(ctl, pair, mode, other)
         decide(live, index)
         times[mode]["decide"].append(time.perf_counter() - now)
         state["k"] += 1
@@ -96,6 +126,8 @@ def paired(sim, ctl, steps: int, pair: str = "beside") -> dict:
             sim.simulationStep()
     finally:
         ctl._decide, controller.beside_map = decide, beside_map
+        for name, fn in GUARD.items():
+            setattr(controller, name, fn)
         ctl.model.__dict__.pop("encode_chunks", None)
     return times
 
@@ -120,13 +152,21 @@ def summarise(times: dict, skip: int = 1) -> dict:
 def main(argv: list[str] | None = None) -> int:
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("--pair", choices=sorted(PAIRS), default="beside")
+    p.add_argument("--rev", default="HEAD", help="the other commit of --pair against")
     add_city_args(p, 30.0)
     p.add_argument("--out", type=Path)
     args = p.parse_args(argv)
+    other = None
+    if args.pair == "against":
+        from other_tree import package_at
+
+        other = _guard_of(package_at(args.rev))
     with guarded_city(args) as (sim, ctl):
-        times = paired(sim, ctl, round(args.window / sim.simulation.getDeltaT()), args.pair)
+        times = paired(sim, ctl, round(args.window / sim.simulation.getDeltaT()), args.pair,
+                       other)
         driven = len(ctl.driven)
     emit({"benchmark": "paired_rounds", "pair": args.pair, "machine": machine(),
+          **({"rev": args.rev} if other else {}),
           "grid": args.grid, "driven_asked": args.driven, "driven_at_end": driven,
           "window_s": args.window, "threads": torch.get_num_threads(),
           **summarise(times)}, args.out)
