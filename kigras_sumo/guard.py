@@ -104,8 +104,8 @@ class GuardConfig:
 BLOCK_ROWS = 160  # targets per pass at most: the rules' (block, yaw rates, boxes, steps)
 # tensors, each block padded to its own busiest row, against a fixed cost of every pass
 # (their hundreds of small operations). Measured on the 405-car capture of bench_cosim's
-# city, one thread, the page faults of large temporaries gone (allocator.py), the first
-# look's mask: blocks of 64 by boxes 52 ms, of 135 by open yaw rates 37 (the same masks)
+# city, one thread, heap retained (allocator.py), the first look's mask: blocks of 64 by
+# boxes 44 ms, of 128 37, all in one 35; of 135 by the yaw rates left open 32 (the same masks)
 SPLIT_ROWS = 64  # targets per thread at least: smaller batches run on one thread
 
 
@@ -139,8 +139,8 @@ def guard_mask(ts: TokenSet, cfg: GuardConfig, vocab: ActionVocab = ActionVocab(
 def apply_mask(logits: torch.Tensor, unsafe: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
     """``logits`` (B, A) with the ``unsafe`` (B, A bool) actions set to −inf, and the
     probability mass (B,) the model had put on them."""
-    unsafe = unsafe.to(logits.device)  # where, not a product or masked_fill: on the CPU a
-    # third and a half less time (405 × 3,969: 2.1 → 1.5 and 2.7 → 1.5 ms), the same values
+    unsafe = unsafe.to(logits.device)  # where, not a product or masked_fill: the same
+    # values in less time on the CPU (405 × 3,969: 1.5 → 1.2 and 2.3 → 1.1 ms)
     removed = torch.where(unsafe, torch.softmax(logits.float(), -1), 0.0).sum(-1)
     return torch.where(unsafe, float("-inf"), logits), removed
 

@@ -142,8 +142,9 @@ def arc_checkpoints(speed: np.ndarray, half_length: np.ndarray, yaw_rates: np.nd
 ROW_BLOCK = 48  # targets per pass: (block, S, J·K) tensors stay in the caches, and S is
 # the block's own most segments (measured on 386 SUMO city cars, one thread: 129 ms in one
 # pass, 71 ms in blocks of 32; on the 405- and 300-car captures of the twenty-second
-# session, blocks of 24 / 32 / 48 / 64 / 96: 35.7 / 32.8 / 30.7 / 32.4 / 45.6 and 22.2 /
-# 20.3 / 18.7 / 17.6 / 21.9 ms; the same results to the bit)
+# session, heap retained, blocks of 24 / 32 / 48 / 64 / 96: 39.0 / 38.9 / 36.1 / 45.3 /
+# 35.2 and 22.7 / 21.2 / 19.6 / 18.4 / 19.0 ms, best of 10 — 32 to 96 alike within this
+# host's noise; the same results to the bit)
 SPLIT_ROWS = 64  # targets per thread at least: fewer run on one thread
 
 
@@ -173,9 +174,9 @@ def _violation(points: torch.Tensor, heads: torch.Tensor, segs: RouteSegments,
     (B, J, K, 2) and ``heads`` (B, J, K) (:func:`arc_checkpoints`), their ``segs``.
 
     The (B, S, JK) arithmetic in torch, its comparisons in numpy on the same memory: torch
-    2.13's float comparisons run at a tenth of numpy's speed on this CPU, its clamps and
-    minima at three times (measured on 266,112 float32: ``x < 0.5`` 0.30 against 0.03 ms,
-    ``max(x, 0)`` 0.04 against 0.15)."""
+    2.13's float comparisons take eight times numpy's time on this CPU, its clamps a
+    quarter (measured on 266,112 float32: ``x < 0.5`` 0.18 against 0.023 ms, ``max(x, 0)``
+    0.033 against 0.137)."""
     start, direction, mask, open_end = segs.start, segs.direction, segs.mask, segs.open_end
     b, j, k, _ = points.shape
     length = direction.norm(dim=-1).clamp_min(1e-6)  # (B, S)

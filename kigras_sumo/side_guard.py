@@ -96,7 +96,7 @@ def _boxes_meet(d: torch.Tensor, heading_a: torch.Tensor, heading_b: torch.Tenso
     dx, dy = d[..., 0], d[..., 1]
 
     def within(cos, sin, reach_x, reach_y) -> np.ndarray:  # the arithmetic in torch, the
-        # comparisons in numpy (torch 2.13's take ten times as long on the CPU)
+        # comparisons in numpy (torch 2.13's take eight times as long on the CPU)
         return (((dx * cos + dy * sin).abs().numpy() < (reach_x + margin_m).numpy())
                 & ((dy * cos - dx * sin).abs().numpy() < (reach_y + margin_m).numpy()))
 
@@ -161,7 +161,7 @@ def _gap_acceptance(points: torch.Tensor, heads: torch.Tensor, speed: np.ndarray
     s = sign[:, None, :, None]
     gap = (s * (o[:, None, :, :, 0] - points[:, :, None, :, 0])
            - 0.5 * (length[:, None, :, None] + e_len[:, None, None, None]))
-    # the arithmetic in torch, the comparisons in numpy (torch 2.13's: ten times as long)
+    # the arithmetic in torch, the comparisons in numpy (torch 2.13's: eight times as long)
     passed = gap.numpy() < (-(e_len[:, None] + length)[:, None, :, None]).numpy()  # gone by
     v = torch.as_tensor(speed, dtype=torch.float32)[:, None, None, None]
     dv = (s * (v * torch.cos(heads)[:, :, None] - vel[:, None, :, None, 0])).clamp_min(0.0)

@@ -280,6 +280,12 @@ def test_a_batch_guarded_on_two_threads_is_guarded_as_in_one_pass():
     own = own_rules(ts, GuardConfig(), VOCAB)
     again = guard_logits(logits, ts, GuardConfig(), VOCAB, leaders, own=own)
     assert torch.equal(again[0], whole[0])
+    try:  # with ``own``: blocks by the yaw rates the hard rules leave open, on two threads
+        torch.set_num_threads(2)
+        split_own = guard_logits(logits, ts, GuardConfig(), VOCAB, leaders, own=own)
+    finally:
+        torch.set_num_threads(threads)
+    assert torch.equal(split_own[0], whole[0]) and torch.equal(split_own[1], whole[1])
 
 
 def test_route_keeping_in_blocks_of_targets_equals_one_pass():
