@@ -11,10 +11,12 @@ host's moods as much as the code.
 
 from __future__ import annotations
 
+import atexit
 import dataclasses
 import importlib
 import io
 import re
+import shutil
 import subprocess
 import sys
 import tarfile
@@ -27,13 +29,15 @@ _MADE: dict[str, str] = {}  # rev → package name
 
 def package_at(rev: str, root: Path = ROOT) -> str:
     """The name under which the package as of commit ``rev`` is importable (its files from
-    ``git archive``, its imports renamed, in a temporary folder put on ``sys.path``)."""
+    ``git archive``, its imports renamed, in a temporary folder put on ``sys.path`` and
+    removed when the process ends)."""
     if rev in _MADE:
         return _MADE[rev]
     sha = subprocess.run(["git", "-C", str(root), "rev-parse", "--short", rev], check=True,
                          capture_output=True, text=True).stdout.strip()
     name = f"kigras_at_{sha}"
     folder = Path(tempfile.mkdtemp(prefix="kigras_at_"))
+    atexit.register(shutil.rmtree, folder, True)  # gone when this process ends
     tar = subprocess.run(["git", "-C", str(root), "archive", sha, "kigras_sumo"], check=True,
                          capture_output=True).stdout
     with tarfile.open(fileobj=io.BytesIO(tar)) as t:
