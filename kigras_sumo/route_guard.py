@@ -40,13 +40,15 @@ NO_MATCH = 1e3  # violation (m) of a checkpoint without any same-direction route
 
 def _in_reach(ts: TokenSet, reach: np.ndarray) -> np.ndarray:
     """(B, M·V) bool: the on-route centre-line vectors of each target with an end within
-    ``reach`` (B,) m of it."""
+    ``reach`` (B,) m of it — their distances computed for those vectors only (a fifth)."""
     b, m, v, _ = ts.map_vectors.shape
-    seg = ts.map_vectors.reshape(b, m * v, 4)
     keep = (ts.vector_mask & (ts.map_on_route & (ts.map_type == MapType.LANE_CENTRE))[..., None]
             ).reshape(b, m * v)
-    near = np.minimum(np.hypot(seg[..., 0], seg[..., 1]), np.hypot(seg[..., 2], seg[..., 3]))
-    return keep & (near <= reach[:, None])
+    rows, cols = np.nonzero(keep)
+    seg = ts.map_vectors.reshape(b, m * v, 4)[rows, cols]  # (K, 4)
+    near = np.minimum(np.hypot(seg[:, 0], seg[:, 1]), np.hypot(seg[:, 2], seg[:, 3]))
+    keep[rows, cols] = near <= reach[rows]
+    return keep
 
 
 def _reach(ts: TokenSet, margin_m: float, horizon_s: float) -> np.ndarray:
@@ -93,20 +95,33 @@ def route_segments(ts: TokenSet, reach: np.ndarray) -> RouteSegments:
     order = np.argsort(~keep, axis=1, kind="stable")[:, :s]
     seg = torch.from_numpy(seg[np.arange(b)[:, None], order].astype(np.float32, copy=False))
     mask = torch.from_numpy(np.take_along_axis(keep, order, 1))
-    open_end = torch.from_numpy(np.take_along_axis(_open_ends(ts), order, 1)) & mask
+    opened, last = _open_pieces(ts)  # at the kept vectors: the last of a piece left open
+    at = (np.arange(b)[:, None], order // v)
+    open_end = torch.from_numpy(opened[at] & (last[at] == order % v)) & mask
     return RouteSegments(seg[..., :2], seg[..., 2:] - seg[..., :2], mask, open_end)
 
 
 def _open_ends(ts: TokenSet) -> np.ndarray:
     """(B, M·V) bool: the last vector of each on-route centre-line piece where no other
     such piece of the tokens begins within 0.5 m of its end — where the lane known ahead
-    stops (the tokens' pieces run out, or the route ends). Computed on the route's pieces
-    only, compacted (a fifth of the pieces on bench_cosim's city: 64 → 12–24 a target)."""
+    stops (the tokens' pieces run out, or the route ends); :func:`_open_pieces` spread
+    over the vectors."""
+    b, m, v, _ = ts.map_vectors.shape
+    opened, last = _open_pieces(ts)
+    out = np.zeros((b, m, v), bool)
+    np.put_along_axis(out, last[..., None], opened[..., None], 2)
+    return out.reshape(b, m * v)
+
+
+def _open_pieces(ts: TokenSet) -> tuple[np.ndarray, np.ndarray]:
+    """(B, M) bool, the on-route centre-line pieces where no other such piece of the
+    tokens begins within 0.5 m of their end, and (B, M) int, the last vector of those
+    pieces. Computed on the route's pieces only, compacted (a fifth of the pieces on
+    bench_cosim's city: 64 → 12–24 a target)."""
     b, m, v, _ = ts.map_vectors.shape
     route = ts.map_on_route & (ts.map_type == MapType.LANE_CENTRE) & ts.vector_mask[..., 0]
     cols = np.argsort(~route, axis=1, kind="stable")[:, :max(int(route.sum(1).max(initial=0)), 1)]
-    at = (np.arange(b)[:, None], cols)  # row-wise gathers by fancy index (take_along_axis
-    # over the (B, M, V, 4) array is 5× slower)
+    at = (np.arange(b)[:, None], cols)  # row-wise gathers by fancy index
     vec, on = ts.map_vectors[at], route[at]  # (B, R, V, 4), (B, R): the route's, padding
     n = np.maximum(ts.vector_mask[at].sum(-1), 1) - 1
     end = np.take_along_axis(vec, n[..., None, None], 2)[:, :, 0, 2:]  # (B, R, 2) last ends
@@ -114,9 +129,9 @@ def _open_ends(ts: TokenSet) -> np.ndarray:
     dx = end[:, :, None, 0] - start[:, None, :, 0]  # (B, R, R): piece i's end − j's start
     dy = end[:, :, None, 1] - start[:, None, :, 1]
     continued = (dx * dx + dy * dy < 0.25).any(-1)  # another route piece begins there
-    last = np.zeros((b, m * v), bool)
-    np.put_along_axis(last, cols * v + n, on & ~continued, 1)  # padding: writes False
-    return last
+    opened, last = np.zeros((b, m), bool), np.zeros((b, m), np.int64)
+    opened[at], last[at] = on & ~continued, n  # padding (not on the route): stays closed
+    return opened, last
 
 
 def arc_checkpoints(speed: np.ndarray, half_length: np.ndarray, yaw_rates: np.ndarray,
