@@ -49,3 +49,33 @@ def test_heads_guard_imported_beside_this_tree_gives_its_masks():
     if clean:  # the package as committed is this tree's: the same masks to the bit
         assert torch.equal(theirs.unsafe, mine.unsafe) and bool(mine.unsafe.any())
     assert converted(None, name) is None and converted(3, name) == 3
+
+
+@pytest.mark.skipif(not _committed(), reason="needs a git checkout")
+def test_same_draws_finds_heads_draws_on_a_capture_of_a_crowd(tmp_path):
+    import pickle
+
+    from same_draws import main, outputs
+    from test_guard import _crowd
+
+    from kigras_sumo.actions import ActionVocab
+    from kigras_sumo.guard import GuardConfig
+    from kigras_sumo.joint_guard import slot_rows_of
+    from kigras_sumo.sampling import SamplingConfig
+
+    n, vocab = 30, ActionVocab()
+    ts = _crowd(n, np.random.default_rng(1), 0.2)  # every car its own world index
+    logits = torch.randn(n, len(vocab), generator=torch.Generator().manual_seed(0))
+    state = np.column_stack([np.zeros((n, 3)), ts.agent_velocity[:, 0, 0]])
+    args = (logits, ts, GuardConfig(), vocab, SamplingConfig(), None, state,
+            slot_rows_of(ts, np.arange(n), n), None, None, None)
+    found = outputs("kigras_sumo", (args, {}), seeds=2)
+    assert {"unsafe", "guarded_draw_1", "top_p_1.0", "greedy_0.7"} <= set(found)
+    assert found["unsafe"].any() and len(found["guarded_draw_0"]) == n + 3
+    capture = tmp_path / "capture.pkl"
+    capture.write_bytes(pickle.dumps((args, {})))
+    clean = subprocess.run(["git", "-C", str(ROOT), "diff", "--quiet", "HEAD", "--",
+                            "kigras_sumo"]).returncode == 0
+    code = main([str(capture), "--rev", "HEAD", "--seeds", "2", "--out",
+                 str(tmp_path / "same.json")])
+    assert code == 0 or not clean  # HEAD's package is this tree's where the tree is clean

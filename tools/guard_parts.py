@@ -68,19 +68,35 @@ def parts(capture, repeat: int) -> dict:
             "ms": {name: best_ms(fn, repeat) for name, fn in out.items()}}
 
 
-def main(argv: list[str] | None = None) -> int:
-    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+def capture_args(doc: str, argv: list[str] | None, **more: dict
+                 ) -> tuple[argparse.Namespace, tuple]:
+    """The options of a tool reading a capture (the file, ``--threads``, ``--out`` and
+    ``more``: option → add_argument's keywords) parsed, the capture loaded and torch's
+    threads set."""
+    p = argparse.ArgumentParser(description=doc.splitlines()[0])
     p.add_argument("capture", type=Path)
     p.add_argument("--threads", type=int, default=1)
-    p.add_argument("--repeat", type=int, default=7)
     p.add_argument("--out", type=Path)
+    for option, kw in more.items():
+        p.add_argument(option, **kw)
     args = p.parse_args(argv)
-    try:
-        with open(args.capture, "rb") as f:
-            capture = pickle.load(f)
-    except (OSError, pickle.UnpicklingError, EOFError) as e:
-        sys.exit(f"{args.capture}: not a capture of tools/round_parts.py --capture ({e})")
+    capture = load_capture(args.capture)
     torch.set_num_threads(args.threads)
+    return args, capture
+
+
+def load_capture(path: Path):
+    """The pickled ``(args, kwargs)`` of one guarded draw (``round_parts.py --capture``);
+    exits with a one-line error naming the file where it is not one."""
+    try:
+        with open(path, "rb") as f:
+            return pickle.load(f)
+    except (OSError, pickle.UnpicklingError, EOFError, AttributeError, ImportError) as e:
+        sys.exit(f"{path}: not a capture of tools/round_parts.py --capture ({e})")
+
+
+def main(argv: list[str] | None = None) -> int:
+    args, capture = capture_args(__doc__, argv, **{"--repeat": {"type": int, "default": 7}})
     emit({"benchmark": "guard_parts", "machine": machine(), "capture": str(args.capture),
           "threads": args.threads, **parts(capture, args.repeat)}, args.out)
     return 0

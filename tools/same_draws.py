@@ -13,9 +13,7 @@ simulation as it was.
 
 from __future__ import annotations
 
-import argparse
 import importlib
-import pickle
 import sys
 from pathlib import Path
 
@@ -24,6 +22,7 @@ import torch
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from bench_kinematics import emit, machine  # noqa: E402
+from guard_parts import capture_args  # noqa: E402
 from other_tree import converted, package_at  # noqa: E402
 
 
@@ -52,20 +51,8 @@ def outputs(package: str, capture, seeds: int) -> dict[str, np.ndarray]:
 
 
 def main(argv: list[str] | None = None) -> int:
-    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    p.add_argument("capture", type=Path)
-    p.add_argument("--rev", default="HEAD")
-    p.add_argument("--seeds", type=int, default=5)
-    p.add_argument("--threads", type=int, default=1)
-    p.add_argument("--out", type=Path)
-    args = p.parse_args(argv)
-    try:
-        with open(args.capture, "rb") as f:
-            capture = pickle.load(f)
-    except (OSError, pickle.UnpicklingError, EOFError) as e:
-        print(f"same_draws: cannot read {args.capture}: {e}", file=sys.stderr)
-        return 2
-    torch.set_num_threads(args.threads)
+    args, capture = capture_args(__doc__, argv, **{"--rev": {"default": "HEAD"},
+                                                   "--seeds": {"type": int, "default": 5}})
     mine = outputs("kigras_sumo", capture, args.seeds)
     theirs = outputs(package_at(args.rev), capture, args.seeds)
     differ = {k: int(np.count_nonzero(mine[k] != theirs[k])) for k in mine
