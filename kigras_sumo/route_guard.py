@@ -19,7 +19,8 @@ margin; the allowed yaw rates are those without violation, or, when every one vi
 vehicle is off its route already), those within ``tolerance_m`` of the least violation — so
 the guard steers back. A target without route pieces in its tokens is left alone.
 
-Costs B · 63 yaw rates · checkpoints · route segments distances, in torch.
+Costs B · 63 yaw rates · checkpoints · route segments distances, in torch (their
+comparisons in numpy).
 """
 
 from __future__ import annotations
@@ -117,7 +118,7 @@ def _open_pieces(ts: TokenSet) -> tuple[np.ndarray, np.ndarray]:
     """(B, M) bool, the on-route centre-line pieces where no other such piece of the
     tokens begins within 0.5 m of their end, and (B, M) int, the last vector of those
     pieces. Computed on the route's pieces only, compacted (a fifth of the pieces on
-    bench_cosim's city: 64 → 12–24 a target)."""
+    bench_cosim's city: 2–24 a target, median 12, of 64)."""
     b, m, v, _ = ts.map_vectors.shape
     route = ts.map_on_route & (ts.map_type == MapType.LANE_CENTRE) & ts.vector_mask[..., 0]
     cols = np.argsort(~route, axis=1, kind="stable")[:, :max(int(route.sum(1).max(initial=0)), 1)]
@@ -204,7 +205,7 @@ def _violation(points: torch.Tensor, heads: torch.Tensor, segs: RouteSegments,
                                 torch.stack([uy, -ux, -(ax * uy - ay * ux)], -1)], 1) @ p
                      ).split(len(ux[0]), 1)  # (B, S, JK) each, from one product
     past = along - along.clamp_min(0.0).minimum(length[..., None])  # (clamp with tensor
-    # bounds: twice the time)
+    # bounds: 0.23 against 0.09 ms a block)
     dist2 = past.mul_(past).addcmul_(across, across)  # past either end, and across
     # same direction: cos(heading − segment's) ≥ cos(limit); a padding segment's direction
     # counts as 0 — its cosine 0 is below the limit (< 90°) — so the mask costs no pass
