@@ -72,7 +72,7 @@ class RouteSegments:
     """The on-route centre-line vectors of B targets within their reach, compacted to the
     front of S columns (S: the most any target has, at least 1), in each target's frame:
     start points (B, S, 2) and direction vectors (B, S, 2) m float32, mask (B, S) bool,
-    and which end where the lane known stops (B, S) bool (:func:`_open_ends`)."""
+    and which end where the lane known stops (B, S) bool (:func:`_open_pieces`)."""
 
     start: torch.Tensor
     direction: torch.Tensor
@@ -102,21 +102,10 @@ def route_segments(ts: TokenSet, reach: np.ndarray) -> RouteSegments:
     return RouteSegments(seg[..., :2], seg[..., 2:] - seg[..., :2], mask, open_end)
 
 
-def _open_ends(ts: TokenSet) -> np.ndarray:
-    """(B, M·V) bool: the last vector of each on-route centre-line piece where no other
-    such piece of the tokens begins within 0.5 m of its end — where the lane known ahead
-    stops (the tokens' pieces run out, or the route ends); :func:`_open_pieces` spread
-    over the vectors."""
-    b, m, v, _ = ts.map_vectors.shape
-    opened, last = _open_pieces(ts)
-    out = np.zeros((b, m, v), bool)
-    np.put_along_axis(out, last[..., None], opened[..., None], 2)
-    return out.reshape(b, m * v)
-
-
 def _open_pieces(ts: TokenSet) -> tuple[np.ndarray, np.ndarray]:
     """(B, M) bool, the on-route centre-line pieces where no other such piece of the
-    tokens begins within 0.5 m of their end, and (B, M) int, the last vector of those
+    tokens begins within 0.5 m of their end — where the lane known ahead stops (the
+    tokens' pieces run out, or the route ends) —, and (B, M) int, the last vector of those
     pieces. Computed on the route's pieces only, compacted (a fifth of the pieces on
     bench_cosim's city: 2–24 a target, median 12, of 64)."""
     b, m, v, _ = ts.map_vectors.shape

@@ -320,7 +320,14 @@ def _open_ends_over_all_pieces(ts):
 def test_open_ends_from_the_route_pieces_alone_equal_those_over_all_pieces():
     from dataclasses import replace
 
-    from kigras_sumo.route_guard import _open_ends
+    from kigras_sumo.route_guard import _open_pieces
+
+    def _open_ends(ts):  # the pieces' open last vectors, spread over (B, M·V)
+        b, m, v, _ = ts.map_vectors.shape
+        opened, last = _open_pieces(ts)
+        out = np.zeros((b, m, v), bool)
+        np.put_along_axis(out, last[..., None], opened[..., None], 2)
+        return out.reshape(b, m * v)
 
     rng = np.random.default_rng(2)
     ts = _crowd(40, rng, 0.3)
