@@ -43,7 +43,7 @@ from kigras_sumo.actions import ActionVocab
 from kigras_sumo.constants import DT_MODEL
 from kigras_sumo.lane_fence import fence_mask
 from kigras_sumo.leaders import leader_ahead, red_ahead, safe_speed, traffic_near
-from kigras_sumo.parallel import row_blocks, row_workers, thread_map
+from kigras_sumo.parallel import SPLIT_ROWS, row_blocks, row_workers, thread_map
 from kigras_sumo.route_guard import curve_speed, off_route
 from kigras_sumo.side_guard import box_shapes, steering_counts
 from kigras_sumo.tokens import TokenSet
@@ -106,7 +106,6 @@ BLOCK_ROWS = 160  # targets per pass at most: the rules' (block, yaw rates, boxe
 # (their hundreds of small operations). Measured on the 405-car capture of bench_cosim's
 # city, one thread, heap retained (allocator.py), the first look's mask: blocks of 64 by
 # boxes 44 ms, of 128 37, all in one 35; of 135 by the yaw rates left open 32 (the same masks)
-SPLIT_ROWS = 64  # targets per thread at least: smaller batches run on one thread
 
 
 def guard_logits(logits: torch.Tensor, ts: TokenSet, cfg: GuardConfig,

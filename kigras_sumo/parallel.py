@@ -11,6 +11,8 @@ from collections.abc import Callable
 from concurrent.futures import ProcessPoolExecutor, ThreadPoolExecutor, wait
 from typing import Any
 
+SPLIT_ROWS = 64  # rows per thread at least (row_workers): fewer run on one thread, where
+# splitting tensors of 64-d tokens or 4,000 actions costs more than it gains
 _SHARED: Any = None
 _THREADS: dict[int, ThreadPoolExecutor] = {}  # by size, created on first use
 _BESIDE: list[ThreadPoolExecutor] = []  # beside_map()'s one worker, created on first use

@@ -32,7 +32,7 @@ import numpy as np
 import torch
 
 from kigras_sumo.constants import DT_MODEL
-from kigras_sumo.parallel import row_blocks, row_workers, thread_map
+from kigras_sumo.parallel import SPLIT_ROWS, row_blocks, row_workers, thread_map
 from kigras_sumo.tokens import TokenSet
 from kigras_sumo.types import MapType
 
@@ -54,15 +54,15 @@ def _in_reach(ts: TokenSet, reach: np.ndarray) -> np.ndarray:
 
 def _reach(ts: TokenSet, margin_m: float, horizon_s: float) -> np.ndarray:
     """(B,) m: how far route keeping looks for route segments around each target."""
-    return _speed(ts) * horizon_s + _half_length(ts) + margin_m + 5.0
+    return target_speed(ts) * horizon_s + half_length(ts) + margin_m + 5.0
 
 
-def _speed(ts: TokenSet) -> np.ndarray:
+def target_speed(ts: TokenSet) -> np.ndarray:
     """(B,) float64 m/s, each target's speed (≥ 0)."""
     return np.maximum(ts.agent_velocity[:, 0, 0].astype(np.float64), 0.0)
 
 
-def _half_length(ts: TokenSet) -> np.ndarray:
+def half_length(ts: TokenSet) -> np.ndarray:
     """(B,) float64 m, each target's half length (its box's farthest x)."""
     return np.abs(ts.agent_vectors[:, 0, :, 0]).max(-1).astype(np.float64)
 
@@ -150,7 +150,6 @@ ROW_BLOCK = 48  # targets per pass: (block, S, J·K) tensors stay in the caches,
 # session, heap retained, blocks of 24 / 32 / 48 / 64 / 96: 39.0 / 38.9 / 36.1 / 45.3 /
 # 35.2 and 22.7 / 21.2 / 19.6 / 18.4 / 19.0 ms, best of 10 — 32 to 96 alike within this
 # host's noise; the same results to the bit)
-SPLIT_ROWS = 64  # targets per thread at least: fewer run on one thread
 
 
 def route_violation(ts: TokenSet, yaw_rates: np.ndarray, margin_m: float, heading_deg: float,
@@ -163,7 +162,7 @@ def route_violation(ts: TokenSet, yaw_rates: np.ndarray, margin_m: float, headin
     segment counts (a block pads to its busiest row), the blocks spread over torch's
     threads — each target's result depends on its own row only."""
     segs = route_segments(ts, _reach(ts, margin_m, horizon_s))
-    points, heads = arc_checkpoints(_speed(ts), _half_length(ts), yaw_rates, horizon_s)
+    points, heads = arc_checkpoints(target_speed(ts), half_length(ts), yaw_rates, horizon_s)
     order = np.argsort(segs.mask.sum(1).numpy(), kind="stable")
     blocks = [order[r] for r in row_blocks(len(order), block)] or [order]
     parts = thread_map(lambda r: _violation(points[r], heads[r], segs.rows(r), margin_m,
@@ -264,7 +263,7 @@ def curve_speed(ts: TokenSet, lateral_accel: float, decel: float) -> np.ndarray:
     # values as over all pieces (measured there, 500 cars, one thread: 32.2 → 5.5 ms)
     pieces = (ts.map_on_route & (ts.map_type == MapType.LANE_CENTRE)
               & ts.vector_mask.any(-1))  # (B, M)
-    half_len = np.abs(ts.agent_vectors[:, 0, :, 0]).max(-1).astype(np.float64)
+    half_len = half_length(ts)
     limit = np.full(pieces.shape, np.inf)
     limit[pieces] = _bend_limits(ts.map_vectors[pieces].astype(np.float64),
                                  ts.vector_mask[pieces], half_len[np.nonzero(pieces)[0]],

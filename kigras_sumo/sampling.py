@@ -11,9 +11,7 @@ from dataclasses import dataclass
 import numpy as np
 import torch
 
-from kigras_sumo.parallel import row_blocks, row_workers, thread_map
-
-SPLIT_ROWS = 64  # rows per thread at least: fewer are sorted in one call
+from kigras_sumo.parallel import SPLIT_ROWS, row_blocks, row_workers, thread_map
 
 
 @dataclass(frozen=True)

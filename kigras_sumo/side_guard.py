@@ -38,7 +38,7 @@ import numpy as np
 import torch
 
 from kigras_sumo.constants import DT_MODEL
-from kigras_sumo.route_guard import arc_checkpoints
+from kigras_sumo.route_guard import arc_checkpoints, target_speed
 from kigras_sumo.tokens import TokenSet
 
 CHECK_S = 1.0  # checkpoints every 0.5 s up to this …
@@ -204,7 +204,7 @@ def steering_counts(ts: TokenSet, yaw_rates: np.ndarray, margin_m: float,
     whatever the other yaw rates and targets computed with it (padding counts nothing)."""
     centre, heading, length, width = (torch.as_tensor(a, dtype=torch.float32)
                                       for a in shapes or box_shapes(ts))
-    speed = np.maximum(ts.agent_velocity[:, 0, 0].astype(np.float64), 0.0)
+    speed = target_speed(ts)
     points, heads = arc_checkpoints(speed, np.zeros(len(speed)), yaw_rates, FOLLOWER_S)
     near, valid = _near_boxes(ts, centre, speed)  # (B, N) the boxes within reach
     pick = lambda x: torch.gather(x[:, 1:], 1, near)  # noqa: E731 - (B, Ka) → (B, N)
