@@ -96,6 +96,9 @@ def load_capture(path: Path):
 
 
 def main(argv: list[str] | None = None) -> int:
+    from kigras_sumo.allocator import retain_freed_memory
+
+    retain_freed_memory()  # the controller's heap: its temporaries without page faults
     args, capture = capture_args(__doc__, argv, **{"--repeat": {"type": int, "default": 7}})
     emit({"benchmark": "guard_parts", "machine": machine(), "capture": str(args.capture),
           "threads": args.threads, **parts(capture, args.repeat)}, args.out)
