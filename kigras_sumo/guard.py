@@ -156,7 +156,8 @@ def hard_lateral(ts: TokenSet, cfg: GuardConfig, vocab: ActionVocab = ActionVoca
     fenced = (fence_mask(*fence, ts.agent_velocity[:, 0, 0].astype(np.float64), w)
               if fence is not None and cfg.lane_fence else None)
     off = (off_route(ts, w, cfg.route_margin_m, cfg.route_heading_deg, cfg.route_horizon_s,
-                     cfg.route_tolerance_m) if cfg.keep_route else None)
+                     cfg.route_tolerance_m, None if fenced is None else ~fenced.numpy())
+           if cfg.keep_route else None)
     return _first_wins(fenced, off)
 
 

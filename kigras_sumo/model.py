@@ -111,8 +111,10 @@ def _used(mask: torch.Tensor) -> int:
 def chunks_in_order(b: StepBatch, order: torch.Tensor, size: int
                     ) -> tuple[list[StepBatch], Callable]:
     """The sequences of ``b`` in ``order`` (a permutation of its B rows), in chunks of
-    ``size``, and ``join``: the per-chunk results (each (n, …)) back in batch order."""
-    chunks = [StepBatch(**{k: v[order[r]] for k, v in b.__dict__.items()})
+    ``size``, and ``join``: the per-chunk results (each (n, …)) back in batch order.
+    Gathered with ``index_select``: torch 2.13's ``v[rows]`` takes 4× its time on the CPU
+    (109 against 26 µs for 64 of 500 cars' map vectors)."""
+    chunks = [StepBatch(**{k: v.index_select(0, order[r]) for k, v in b.__dict__.items()})
               for r in row_blocks(len(order), size)]
     return chunks, lambda parts: torch.cat(parts)[order.argsort()]
 
@@ -189,16 +191,24 @@ class Block(nn.Module):
 
     def first_only(self, x: torch.Tensor, mask: torch.Tensor) -> torch.Tensor:
         """The block's output (N, 1, d) at position 0 only — all the last fusion layer is
-        needed for (the step token): keys and values of every element, the query, the
-        projection and the feed-forward of one. Equal to ``forward(x, mask)[:, :1]``."""
+        needed for (the step token). Equal to ``forward(x, mask)[:, :1]`` up to rounding,
+        without the keys and values of the L elements: with one query, its scores are
+        ``h_i · (W_kᵀ q)`` per head (the key bias adds the same to every score, which the
+        softmax ignores) and its output ``W_v (Σ p_i h_i) + b_v`` (the weights sum to 1) —
+        two (heads × d) products with the normed elements h instead of their (L × 2d)
+        projection (a tenth of the fusion's products)."""
         n, length, d = x.shape
+        dh = d // self.heads
         h = self.norm1(x)
         w, b = self.qkv.weight, self.qkv.bias
-        q = F.linear(h[:, :1], w[:d], b[:d]).view(n, 1, self.heads, -1).transpose(1, 2)
-        kv = F.linear(h, w[d:], b[d:]).view(n, length, 2, self.heads, d // self.heads)
-        k, v = kv.permute(2, 0, 3, 1, 4).unbind(0)
-        attn = F.scaled_dot_product_attention(q, k, v, attn_mask=mask[:, None, None, :])
-        return self.finish(x[:, :1], attn)
+        q = F.linear(h[:, :1], w[:d], b[:d]).view(n, self.heads, dh)  # (N, heads, dh)
+        wk, wv = w[d:2 * d].view(self.heads, dh, d), w[2 * d:].view(self.heads, dh, d)
+        u = torch.einsum("nhe,hed->nhd", q, wk) * dh ** -0.5  # (N, heads, d)
+        scores = torch.bmm(u, h.transpose(1, 2))  # (N, heads, L)
+        p = torch.softmax(torch.where(mask[:, None, :], scores, float("-inf")), -1)
+        pooled = torch.bmm(p, h)  # (N, heads, d): Σ p_i h_i
+        attn = torch.einsum("nhd,hed->nhe", pooled, wv) + b[2 * d:].view(self.heads, dh)
+        return self.finish(x[:, :1], attn[:, :, None])
 
     def forward(self, x: torch.Tensor, mask: torch.Tensor | None = None,
                 causal: bool = False) -> torch.Tensor:

@@ -81,10 +81,10 @@ class RouteSegments:
 
     def rows(self, rows: np.ndarray) -> RouteSegments:
         """Those ``rows`` (B',) int, trimmed to their own most segments."""
-        r = torch.from_numpy(rows)
-        s = max(int(self.mask[r].sum(1).max()), 1) if len(rows) else 1
-        return RouteSegments(*(x[r, :s] for x in (self.start, self.direction, self.mask,
-                                                 self.open_end)))
+        r = torch.from_numpy(rows)  # index_select: a quarter of x[r]'s time in torch 2.13
+        s = max(int(self.mask.numpy()[rows].sum(1).max()), 1) if len(rows) else 1
+        return RouteSegments(*(x[:, :s].index_select(0, r) for x in (
+            self.start, self.direction, self.mask, self.open_end)))
 
 
 def route_segments(ts: TokenSet, reach: np.ndarray) -> RouteSegments:
@@ -153,23 +153,41 @@ ROW_BLOCK = 48  # targets per pass: (block, S, J·K) tensors stay in the caches,
 
 
 def route_violation(ts: TokenSet, yaw_rates: np.ndarray, margin_m: float, heading_deg: float,
-                    horizon_s: float, block: int = ROW_BLOCK
+                    horizon_s: float, block: int = ROW_BLOCK, asked: np.ndarray | None = None
                     ) -> tuple[torch.Tensor, torch.Tensor]:
     """Per target and yaw rate: how far (m) the worst checkpoint lies beyond ``margin_m``
-    of a same-direction route centre line, (B, J) float32 ≥ 0; and whether the target has
-    any route segment in its tokens, (B,) bool. The segments and the arcs are found for
-    the batch at once; the distances ``block`` targets at a time, in order of their
-    segment counts (a block pads to its busiest row), the blocks spread over torch's
-    threads — each target's result depends on its own row only."""
+    of a same-direction route centre line, (B, J) float32 ≥ 0 — inf where ``asked`` (B, J)
+    bool is False (None: every yaw rate asked) —; and whether the target has any route
+    segment in its tokens, (B,) bool. Each target's asked yaw rates are compacted to the
+    front (a row's result depends on its own row and yaw rate only: the same numbers as
+    asking all); the segments and the arcs found for the batch at once, the distances
+    ``block`` targets at a time, in order of their asked yaw rates and segments (a block
+    pads to its busiest row), the blocks spread over torch's threads."""
     segs = route_segments(ts, _reach(ts, margin_m, horizon_s))
-    points, heads = arc_checkpoints(target_speed(ts), half_length(ts), yaw_rates, horizon_s)
-    order = np.argsort(segs.mask.sum(1).numpy(), kind="stable")
+    b, j = len(ts.map_mask), len(yaw_rates)
+    asked = np.ones((b, j), bool) if asked is None else np.asarray(asked)
+    count = asked.sum(1)
+    cols = np.argsort(~asked, axis=1, kind="stable")[:, :max(int(count.max(initial=0)), 1)]
+    points, heads = arc_checkpoints(target_speed(ts), half_length(ts),
+                                    np.asarray(yaw_rates)[cols], horizon_s)  # (B, J', K, …)
+    order = np.lexsort((segs.mask.sum(1).numpy(), count))  # by yaw rates, then segments
     blocks = [order[r] for r in row_blocks(len(order), block)] or [order]
-    parts = thread_map(lambda r: _violation(points[r], heads[r], segs.rows(r), margin_m,
-                                            heading_deg), blocks,
-                       row_workers(len(order), SPLIT_ROWS))
-    back = torch.from_numpy(np.argsort(order))
-    return torch.cat([v for v, _ in parts])[back], torch.cat([h for _, h in parts])[back]
+
+    def part(r: np.ndarray) -> tuple[torch.Tensor, torch.Tensor]:
+        n = max(int(count[r].max(initial=0)), 1)  # the block's own most asked yaw rates
+        at = torch.from_numpy(r)
+        return _violation(points[:, :n].index_select(0, at), heads[:, :n].index_select(0, at),
+                          segs.rows(r), margin_m, heading_deg)
+
+    parts = thread_map(part, blocks, row_workers(len(order), SPLIT_ROWS))
+    viol = np.full((b, j), np.inf, np.float32)
+    for r, (v, _) in zip(blocks, parts, strict=True):
+        n = v.shape[1]
+        viol[r[:, None], cols[r, :n]] = np.where(asked[r[:, None], cols[r, :n]], v.numpy(),
+                                                 np.inf)
+    has = torch.zeros(b, dtype=torch.bool)
+    has[torch.from_numpy(order)] = torch.cat([h for _, h in parts])
+    return torch.from_numpy(viol), has
 
 
 def _violation(points: torch.Tensor, heads: torch.Tensor, segs: RouteSegments,
@@ -235,9 +253,12 @@ def _past_open_end(along: np.ndarray, across: np.ndarray, length: np.ndarray,
 
 
 def off_route(ts: TokenSet, yaw_rates: np.ndarray, margin_m: float, heading_deg: float,
-              horizon_s: float, tolerance_m: float) -> torch.Tensor:
-    """(B, J) bool: the yaw rates route keeping removes (never all of a target's)."""
-    viol, has_route = route_violation(ts, yaw_rates, margin_m, heading_deg, horizon_s)
+              horizon_s: float, tolerance_m: float, asked: np.ndarray | None = None
+              ) -> torch.Tensor:
+    """(B, J) bool: the yaw rates route keeping removes — of the ``asked`` ones (B, J) bool
+    (None: all), the others all removed; never all of the asked ones of a target."""
+    viol, has_route = route_violation(ts, yaw_rates, margin_m, heading_deg, horizon_s,
+                                      asked=asked)
     best = viol.min(-1, keepdim=True).values
     allowed = viol <= torch.where(best > 0, best + tolerance_m, torch.zeros_like(best))
     return ~allowed & has_route[:, None]

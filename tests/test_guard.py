@@ -298,6 +298,28 @@ def test_route_keeping_in_blocks_of_targets_equals_one_pass():
     assert (whole[0] > 0).any() and (whole[0] == 0).any()  # some yaw rates leave the route
 
 
+def test_route_keeping_of_the_asked_yaw_rates_is_theirs_of_all():
+    """Asked for some yaw rates per target (those the fence leaves open), route keeping
+    gives their violations to the bit as when asked for all, inf for the rest; off_route
+    removes every yaw rate not asked and never all of those asked."""
+    from kigras_sumo.route_guard import ROW_BLOCK, off_route, route_violation
+
+    rng = np.random.default_rng(2)
+    ts = _crowd(2 * ROW_BLOCK + 5, rng, 0.3)
+    args = (VOCAB.yaw_rate_values, 1.6, 30.0, 1.5)
+    asked = rng.random((len(ts.map_mask), len(args[0]))) < 0.2
+    asked[:, 31] |= ~asked.any(1)  # at least one each …
+    asked[3] = False  # … but one target asked for none
+    whole, some = route_violation(ts, *args), route_violation(ts, *args, asked=asked)
+    assert torch.equal(some[0][torch.from_numpy(asked)], whole[0][torch.from_numpy(asked)])
+    assert torch.isinf(some[0][torch.from_numpy(~asked)]).all() and torch.equal(some[1], whole[1])
+    off = off_route(ts, *args, 0.5, asked=asked).numpy()
+    rows = asked.any(1) & some[1].numpy()  # asked for some, with a route in the tokens
+    assert rows.sum() > len(rows) // 2 and off[rows][~asked[rows]].all()
+    assert not (off | ~asked)[rows].all(1).any()  # something asked is always left
+    assert not off[3].any()  # asked for none: route keeping leaves the fence to decide
+
+
 def _open_ends_over_all_pieces(ts):
     """Route keeping's open ends as first written: every piece's end against every route
     piece's start, (B, M, M) — the reference of the compacted form."""

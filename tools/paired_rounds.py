@@ -17,10 +17,12 @@ ways, ``A`` and ``B``, of the pair asked for:
   (``tokens``, the shipped :meth:`~kigras_sumo.model.KigrasModel.encode_chunks`). The same
   scene tokens to 1e-6 (each chunk is trimmed to its own busiest row).
 - ``against``: the guard's first look and guarded draw (``joint_guard.first_look``,
-  ``guarded_sample`` and all they call: the rules, the nucleus draw) of commit ``--rev``
-  (``rev``, imported beside this tree by :mod:`other_tree`) against this tree's
-  (``tree``). Only for commits whose draws are this tree's to the bit — the simulation
-  must be the same either way: check on a capture first (``tools/same_draws.py``).
+  ``guarded_sample`` and all they call: the rules, the nucleus draw) and the fusion's
+  chunks and last layer (``model.chunks_in_order``, ``Block.first_only``) of commit
+  ``--rev`` (``rev``, imported beside this tree by :mod:`other_tree`) against this tree's
+  (``tree``). Only for commits whose draws are this tree's (check on a capture first,
+  ``tools/same_draws.py``) and whose scene tokens are within rounding of its: the
+  simulation must be the same either way.
 
 So one simulation serves both; each round is timed twice — its decision alone, and the
 whole round until the next decision (SUMO's steps and the controller's per-step work
@@ -44,13 +46,15 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 from bench_kinematics import emit, machine  # noqa: E402
 from guarded_city import add_city_args, guarded_city  # noqa: E402
 
+import kigras_sumo.model as model_module  # noqa: E402
 import kigras_sumo.sumo.controller as controller  # noqa: E402
-from kigras_sumo.model import StepBatch, chunks_in_order  # noqa: E402
+from kigras_sumo.model import Block, StepBatch, chunks_in_order  # noqa: E402
 from kigras_sumo.parallel import beside_map, thread_map  # noqa: E402
 
 PAIRS = {"beside": ("sequential", "beside"), "chunk_order": ("agents", "tokens"),
          "against": ("rev", "tree")}
 GUARD = {"first_look": controller.first_look, "guarded_sample": controller.guarded_sample}
+FUSION = {"chunks_in_order": chunks_in_order, "first_only": Block.first_only}
 
 
 def _sequential(fn, chunks, foreground):
@@ -67,9 +71,10 @@ def _by_agents(model, b: StepBatch, workers: int):
                            model.INFERENCE_CHUNK)
 
 
-def _guard_of(package: str) -> dict:
+def _parts_of(package: str) -> dict:
     """``first_look`` and ``guarded_sample`` of ``package`` (:func:`other_tree.package_at`),
-    called with the controller's arguments — this tree's dataclasses rebuilt as its own."""
+    called with the controller's arguments — this tree's dataclasses rebuilt as its own —,
+    and its fusion's ``chunks_in_order`` and ``Block.first_only``."""
     import importlib
 
     from other_tree import converted
@@ -82,7 +87,17 @@ def _guard_of(package: str) -> dict:
 
     def guarded_sample(logits, ts, cfg, vocab, sampling, gen, *rest):
         return J.guarded_sample(logits, c(ts), c(cfg), c(vocab), c(sampling), gen, *rest)
-    return {"first_look": first_look, "guarded_sample": guarded_sample}
+    M = importlib.import_module(package + ".model")
+    return {"first_look": first_look, "guarded_sample": guarded_sample,
+            "chunks_in_order": M.chunks_in_order, "first_only": M.Block.first_only}
+
+
+def _use(parts: dict) -> None:
+    """The controller's guard and the model's fusion parts set to ``parts``' functions."""
+    for name in GUARD:
+        setattr(controller, name, parts[name])
+    model_module.chunks_in_order = parts["chunks_in_order"]
+    Block.first_only = parts["first_only"]
 
 
 def choose(ctl, pair: str, mode: str, other: dict | None = None) -> None:
@@ -91,8 +106,7 @@ def choose(ctl, pair: str, mode: str, other: dict | None = None) -> None:
     if pair == "beside":
         controller.beside_map = beside_map if mode == "beside" else _sequential
     elif pair == "against":
-        for name, fn in (other if mode == "rev" else GUARD).items():
-            setattr(controller, name, fn)
+        _use(other if mode == "rev" else {**GUARD, **FUSION})
     elif mode == "agents":
         ctl.model.encode_chunks = lambda b, w: _by_agents(ctl.model, b, w)
     else:
@@ -126,8 +140,7 @@ def paired(sim, ctl, steps: int, pair: str = "beside", other: dict | None = None
             sim.simulationStep()
     finally:
         ctl._decide, controller.beside_map = decide, beside_map
-        for name, fn in GUARD.items():
-            setattr(controller, name, fn)
+        _use({**GUARD, **FUSION})
         ctl.model.__dict__.pop("encode_chunks", None)
     return times
 
@@ -160,7 +173,7 @@ def main(argv: list[str] | None = None) -> int:
     if args.pair == "against":
         from other_tree import package_at
 
-        other = _guard_of(package_at(args.rev))
+        other = _parts_of(package_at(args.rev))
     with guarded_city(args) as (sim, ctl):
         times = paired(sim, ctl, round(args.window / sim.simulation.getDeltaT()), args.pair,
                        other)
