@@ -147,10 +147,11 @@ def apply_mask(logits: torch.Tensor, unsafe: torch.Tensor) -> tuple[torch.Tensor
 def hard_lateral(ts: TokenSet, cfg: GuardConfig, vocab: ActionVocab = ActionVocab(),
                  fence: tuple[np.ndarray, ...] | None = None) -> torch.Tensor | None:
     """(B, J) bool, the yaw rates the hard lateral rules remove — the carriageway fence
-    (``fence`` as :func:`guard_rows`') and route keeping, the fence alone where together
-    they leave nothing; None: both off. They read the target and the map only, not the
-    other boxes: the second look (:mod:`kigras_sumo.joint_guard`) reuses them. Each rule
-    runs on the whole batch (route keeping blocks its rows itself, in order of their route
+    (``fence`` as :func:`guard_rows`') and route keeping among the yaw rates the fence
+    leaves open (it never removes all of those: the fence alone where it leaves none);
+    None: both off. They read the target and the map only, not the other boxes: the second
+    look (:mod:`kigras_sumo.joint_guard`) reuses them. Each rule runs on the whole batch
+    (route keeping blocks its rows itself, in order of their open yaw rates and route
     segments)."""
     w = vocab.yaw_rate_values
     fenced = (fence_mask(*fence, ts.agent_velocity[:, 0, 0].astype(np.float64), w)

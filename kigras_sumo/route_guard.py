@@ -19,8 +19,11 @@ margin; the allowed yaw rates are those without violation, or, when every one vi
 vehicle is off its route already), those within ``tolerance_m`` of the least violation — so
 the guard steers back. A target without route pieces in its tokens is left alone.
 
-Costs B · 63 yaw rates · checkpoints · route segments distances, in torch (their
-comparisons in numpy).
+Costs B · yaw rates · checkpoints · route segments distances, in torch (their comparisons
+in numpy) — for the yaw rates the carriageway fence leaves open (``asked``: 11 of 63 a car
+on average on ``bench_cosim``'s city; the hard rules remove the fenced ones anyway, and the
+least violation is the least among those open — a car whose route-best yaw rate is fenced
+steers back as well as the fence lets it).
 """
 
 from __future__ import annotations

@@ -63,11 +63,12 @@ def _view(sim, vid: str, k: int, logits, ts, cfg, vocab, fence, leaders=None) ->
     w, one = vocab.yaw_rate_values, ts.rows(slice(k, k + 1))
     count = steering_counts(one, w, cfg.steer_margin_m)[0].numpy()
     side = count > count.min()
-    route = off_route(one, w, cfg.route_margin_m, cfg.route_heading_deg, cfg.route_horizon_s,
-                      cfg.route_tolerance_m)[0].numpy()
     v = one.agent_velocity[:, 0, 0].astype(float)
     fenced = (np.zeros(len(w), bool) if fence is None else
               fence_mask(*(f[k:k + 1] for f in fence), v, w)[0].numpy())
+    route = off_route(one, w, cfg.route_margin_m, cfg.route_heading_deg, cfg.route_horizon_s,
+                      cfg.route_tolerance_m, ~fenced[None])[0].numpy()  # as the guard asks:
+    # among the yaw rates the fence leaves open
     shut = torch.isinf(logits[k]).reshape(vocab.num_accel, -1).numpy()
     open_all = w[~shut.all(0)]
     gap, v_lead = leader_ahead(one, cfg.corridor_m, cfg)
