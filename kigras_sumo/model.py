@@ -196,7 +196,8 @@ class Block(nn.Module):
         ``h_i · (W_kᵀ q)`` per head (the key bias adds the same to every score, which the
         softmax ignores) and its output ``W_v (Σ p_i h_i) + b_v`` (the weights sum to 1) —
         two (heads × d) products with the normed elements h instead of their (L × 2d)
-        projection (a tenth of the fusion's products)."""
+        projection: a tenth of the fusion's product FLOPs; its time on 405 city cars, one
+        thread, 210.9 → 202.1 ms (the scene tokens within 8.3e-7)."""
         n, length, d = x.shape
         dh = d // self.heads
         h = self.norm1(x)

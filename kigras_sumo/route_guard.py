@@ -258,8 +258,9 @@ def _past_open_end(along: np.ndarray, across: np.ndarray, length: np.ndarray,
 def off_route(ts: TokenSet, yaw_rates: np.ndarray, margin_m: float, heading_deg: float,
               horizon_s: float, tolerance_m: float, asked: np.ndarray | None = None
               ) -> torch.Tensor:
-    """(B, J) bool: the yaw rates route keeping removes — of the ``asked`` ones (B, J) bool
-    (None: all), the others all removed; never all of the asked ones of a target."""
+    """(B, J) bool: the yaw rates route keeping removes, never all of those ``asked`` (B, J)
+    bool (None: all) — the least violation is the least among them, and a target with a
+    route in its tokens has every yaw rate not asked removed; none of one without."""
     viol, has_route = route_violation(ts, yaw_rates, margin_m, heading_deg, horizon_s,
                                       asked=asked)
     best = viol.min(-1, keepdim=True).values
