@@ -126,6 +126,19 @@ def _width(mask: torch.Tensor) -> torch.Tensor:
     return (mask.reshape(len(mask), -1, mask.shape[-1]) * slots).amax((1, 2))
 
 
+def _packed(x: torch.Tensor, mask: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
+    """Tokens x (N, L, d) and their mask (N, L) with each row's valid tokens first (in their
+    order) and the padding cut to the busiest row's: a chunk trimmed to its busiest agent
+    row and its busiest map row pads twice (one car has many agents, another many pieces).
+    The fusion has no positions — attention is blind to the order of its keys —, so the
+    step token (first, always valid) comes out the same up to rounding."""
+    lp = max(int(mask.sum(1).max()), 1) if mask.numel() else mask.shape[1]
+    if lp == mask.shape[1]:
+        return x, mask
+    idx = torch.argsort((~mask).to(torch.int8), dim=1, stable=True)[:, :lp]
+    return x.gather(1, idx[..., None].expand(-1, -1, x.shape[-1])), mask.gather(1, idx)
+
+
 def _mlp(d_in: int, d: int) -> nn.Sequential:
     return nn.Sequential(nn.Linear(d_in, d), nn.LayerNorm(d), nn.ReLU(), nn.Linear(d, d))
 
@@ -305,9 +318,9 @@ class KigrasModel(nn.Module):
         step = self.step_query.expand(agents.shape[0], 1, -1)
         if self.prev_action is not None:
             step = step + self.prev_action(flat(b.prev))[:, None]
-        x = torch.cat([step, agents, pieces], dim=1)
         ones = torch.ones_like(flat(b.agent_mask)[:, :1])
-        mask = torch.cat([ones, flat(b.agent_mask), flat(b.map_mask)], dim=1)
+        x, mask = _packed(torch.cat([step, agents, pieces], dim=1),
+                          torch.cat([ones, flat(b.agent_mask), flat(b.map_mask)], dim=1))
         for blk in self.fusion[:-1]:
             x = blk(x, mask)
         return self.fusion[-1].first_only(x, mask)[:, 0].reshape(*bt, -1)

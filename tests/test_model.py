@@ -75,6 +75,29 @@ def test_the_last_fusion_layer_computes_the_step_token_only_exactly():
                                rtol=1e-5)
 
 
+def test_packed_tokens_give_the_scene_tokens_of_the_padded_ones(monkeypatch):
+    """Each row's valid tokens moved first and the padding cut (one car with many agents,
+    another with many map pieces): the same scene tokens up to rounding."""
+    import kigras_sumo.model as model_module
+
+    torch.manual_seed(0)
+    model = KigrasModel(ModelConfig()).eval()
+    b = random_batch(6, 1, seed=4, ka=9, m=11)
+    b.agent_mask[:3, :, 3:] = False  # three cars with few agents, three with few pieces
+    b.map_mask[3:, :, 4:] = False
+    x = torch.randn(6, 21, 64)
+    mask = torch.cat([torch.ones(6, 1, dtype=torch.bool), b.agent_mask[:, 0],
+                      b.map_mask[:, 0]], 1)
+    packed, packed_mask = model_module._packed(x, mask)
+    assert packed.shape[1] < 21 and torch.equal(packed[:, 0], x[:, 0])
+    assert torch.equal(packed_mask.sum(1), mask.sum(1))
+    with torch.inference_mode():
+        got = model.fuse(b)
+        monkeypatch.setattr(model_module, "_packed", lambda x, mask: (x, mask))
+        padded = model.fuse(b)
+    torch.testing.assert_close(got, padded, atol=1e-5, rtol=1e-5)
+
+
 def test_chunked_inference_encoding_equals_one_pass():
     torch.manual_seed(0)
     model = KigrasModel(ModelConfig(d_model=16, heads=2, fusion_layers=2, temporal_layers=1))
