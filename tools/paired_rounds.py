@@ -18,7 +18,8 @@ ways, ``A`` and ``B``, of the pair asked for:
   scene tokens to 1e-6 (each chunk is trimmed to its own busiest row).
 - ``against``: the guard's first look and guarded draw (``joint_guard.first_look``,
   ``guarded_sample`` and all they call: the rules, the nucleus draw) and the fusion's
-  chunks and last layer (``model.chunks_in_order``, ``Block.first_only``) of commit
+  chunks, token packing and last layer (``model.chunks_in_order``, ``model._packed``,
+  ``Block.first_only``) of commit
   ``--rev`` (``rev``, imported beside this tree by :mod:`other_tree`) against this tree's
   (``tree``). Only for commits whose draws are this tree's (check on a capture first,
   ``tools/same_draws.py``) and whose scene tokens are within rounding of its: the
@@ -54,7 +55,8 @@ from kigras_sumo.parallel import beside_map, thread_map  # noqa: E402
 PAIRS = {"beside": ("sequential", "beside"), "chunk_order": ("agents", "tokens"),
          "against": ("rev", "tree")}
 GUARD = {"first_look": controller.first_look, "guarded_sample": controller.guarded_sample}
-FUSION = {"chunks_in_order": chunks_in_order, "first_only": Block.first_only}
+FUSION = {"chunks_in_order": chunks_in_order, "first_only": Block.first_only,
+          "_packed": model_module._packed}
 
 
 def _sequential(fn, chunks, foreground):
@@ -74,7 +76,7 @@ def _by_agents(model, b: StepBatch, workers: int):
 def _parts_of(package: str) -> dict:
     """``first_look`` and ``guarded_sample`` of ``package`` (:func:`other_tree.package_at`),
     called with the controller's arguments — this tree's dataclasses rebuilt as its own —,
-    and its fusion's ``chunks_in_order`` and ``Block.first_only``."""
+    and its fusion's ``chunks_in_order``, ``_packed`` and ``Block.first_only``."""
     import importlib
 
     from other_tree import converted
@@ -89,14 +91,15 @@ def _parts_of(package: str) -> dict:
         return J.guarded_sample(logits, c(ts), c(cfg), c(vocab), c(sampling), gen, *rest)
     M = importlib.import_module(package + ".model")
     return {"first_look": first_look, "guarded_sample": guarded_sample,
-            "chunks_in_order": M.chunks_in_order, "first_only": M.Block.first_only}
+            "chunks_in_order": M.chunks_in_order, "first_only": M.Block.first_only,
+            "_packed": getattr(M, "_packed", lambda x, mask: (x, mask))}  # (before: none)
 
 
 def _use(parts: dict) -> None:
     """The controller's guard and the model's fusion parts set to ``parts``' functions."""
     for name in GUARD:
         setattr(controller, name, parts[name])
-    model_module.chunks_in_order = parts["chunks_in_order"]
+    model_module.chunks_in_order, model_module._packed = parts["chunks_in_order"], parts["_packed"]
     Block.first_only = parts["first_only"]
 
 
