@@ -211,7 +211,7 @@ class Block(nn.Module):
         two (heads × d) products with the normed elements h instead of their (L × 2d)
         projection: a tenth of the fusion's product FLOPs; its time on 405 city cars, one
         thread, 210.9 → 202.1 ms (the scene tokens within 8.3e-7)."""
-        n, length, d = x.shape
+        n, _, d = x.shape
         dh = d // self.heads
         h = self.norm1(x)
         w, b = self.qkv.weight, self.qkv.bias
