@@ -4,6 +4,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 import torch
+from crowd import cars, crowd
 from sumo_helpers import fixed_policy
 
 from kigras_sumo.actions import ActionVocab
@@ -18,14 +19,6 @@ ROOT = Path(__file__).resolve().parents[1]
 VOCAB = ActionVocab()
 
 
-def _world(xy, yaw, speed):
-    n = len(xy)
-    return WorldState(xy=np.asarray(xy, float), yaw=np.asarray(yaw, float),
-                      speed=np.asarray(speed, float), length=np.full(n, 4.5),
-                      width=np.full(n, 1.8), agent_type=np.full(n, AgentType.VEHICLE, np.int8),
-                      valid=np.ones(n, bool))
-
-
 def _tokens(world):
     scene = pair_scene(FollowingPair("p", np.zeros(3), np.zeros(3), np.full(3, 50.0),
                                      np.zeros(3), 4.5, 1.8, 4.5, 1.8))
@@ -36,12 +29,12 @@ def _tokens(world):
 def test_the_leader_is_the_nearest_box_in_the_corridor_ahead():
     # ego at the origin at 15 m/s; ahead: a stopped car 24.5 m (gap 20 m) in its lane, a
     # nearer one in the next lane, one behind, and one crossing at 40 m
-    world = _world([[0, 0], [24.5, 0.3], [10, 3.6], [-10, 0], [40, 0]],
-                   [0, 0, 0, 0, np.pi / 2], [15, 0, 20, 15, 8])
+    world = cars([[0, 0], [24.5, 0.3], [10, 3.6], [-10, 0], [40, 0]],
+                 [0, 0, 0, 0, np.pi / 2], [15, 0, 20, 15, 8])
     gap, v_lead = leader_ahead(_tokens(world), corridor_m=0.3)
     np.testing.assert_allclose(gap, [20.0], atol=1e-4)
     np.testing.assert_allclose(v_lead, [0.0], atol=1e-6)
-    moving = _world([[0, 0], [30, 0]], [0, 0.2], [15, 10])
+    moving = cars([[0, 0], [30, 0]], [0, 0.2], [15, 10])
     gap, v_lead = leader_ahead(_tokens(moving), 0.3)
     # its rear corner at 27.62 m, 25.37 m from the front; as circles (rounded corners) 25.53
     assert 25.3 < gap[0] < 25.6 and v_lead[0] == pytest.approx(10 * np.cos(0.2), abs=1e-4)
@@ -53,7 +46,7 @@ def test_the_leader_is_the_nearest_box_in_the_corridor_ahead():
     assert np.isinf(leader_ahead(_tokens(truck), 0.3)[0][0])  # extent (x, y) would be
     closer = replace(truck, xy=np.array([[0.0, 0.0], [5.0, 2.2]]))  # ahead; its box is not
     assert np.isfinite(leader_ahead(_tokens(closer), 0.3)[0][0])
-    free = _world([[0, 0], [-30, 0]], [0, 0], [15, 15])
+    free = cars([[0, 0], [-30, 0]], [0, 0], [15, 15])
     gap, v_lead = leader_ahead(_tokens(free), 0.3)
     assert np.isinf(gap[0]) and v_lead[0] == 0.0
 
@@ -70,7 +63,7 @@ SPEED_ONLY = GuardConfig(keep_route=False)  # the longitudinal half alone
 
 
 def test_unsafe_accelerations_are_masked_and_the_strongest_braking_remains():
-    world = _world([[0, 0], [24.5, 0]], [0, 0], [15, 0])  # needs hard braking
+    world = cars([[0, 0], [24.5, 0]], [0, 0], [15, 0])  # needs hard braking
     ts = _tokens(world)
     logits = torch.zeros(1, len(VOCAB))
     guarded, removed = guard_logits(logits, ts, SPEED_ONLY)
@@ -80,10 +73,10 @@ def test_unsafe_accelerations_are_masked_and_the_strongest_braking_remains():
     allowed = torch.isfinite(guarded[0]).numpy()
     np.testing.assert_array_equal(allowed, (accel <= a_max + 1e-5) | (accel == accel.min()))
     assert removed[0] == pytest.approx(1 - allowed.mean(), abs=1e-5)
-    wall = _world([[0, 0], [5.0, 0]], [0, 0], [15, 0])  # too late to stop: brake fully
+    wall = cars([[0, 0], [5.0, 0]], [0, 0], [15, 0])  # too late to stop: brake fully
     guarded, _ = guard_logits(logits, _tokens(wall), SPEED_ONLY)
     assert set(accel[torch.isfinite(guarded[0]).numpy()]) == {accel.min()}
-    free = _world([[0, 0]], [0], [15])
+    free = cars([[0, 0]], [0], [15])
     guarded, removed = guard_logits(logits, _tokens(free), SPEED_ONLY)
     assert torch.isfinite(guarded).all() and removed[0] == 0
 
@@ -150,15 +143,15 @@ def test_the_guard_in_sumo_stops_a_driven_car_behind_a_stopped_one():
 
 def test_crossing_traffic_counts_only_when_imminent():
     cfg = GuardConfig()
-    far = _world([[0, 0], [40, 0]], [0, np.pi / 2], [15, 8])  # crossing 40 m ahead
+    far = cars([[0, 0], [40, 0]], [0, np.pi / 2], [15, 8])  # crossing 40 m ahead
     gap, _ = leader_ahead(_tokens(far), 0.3)
     assert 30.0 < gap[0] < 40.0  # without the filter: an obstacle
     gap, _ = leader_ahead(_tokens(far), 0.3, cfg)
     assert np.isinf(gap[0])  # beyond 15 m/s · 1 s + 5 m: ignored
-    near = _world([[0, 0], [15, 0]], [0, np.pi / 2], [15, 8])  # crossing 15 m ahead
+    near = cars([[0, 0], [15, 0]], [0, np.pi / 2], [15, 8])  # crossing 15 m ahead
     gap, _ = leader_ahead(_tokens(near), 0.3, cfg)
     assert gap[0] < 15.0
-    same = _world([[0, 0], [40, 0]], [0, 0.3], [15, 8])  # a leader, slightly turned
+    same = cars([[0, 0], [40, 0]], [0, 0.3], [15, 8])  # a leader, slightly turned
     gap, _ = leader_ahead(_tokens(same), 0.3, cfg)
     assert 34.0 < gap[0] < 36.0
 
@@ -234,23 +227,12 @@ def test_the_guard_in_sumo_waits_at_a_red_light():
 def test_of_two_angled_cars_side_by_side_only_the_one_behind_waits():
     # B beside A, 1.5 m behind its centre, angled 20° towards it: B's nose reaches into
     # A's corridor. A (ahead) goes on; B waits for A. (Both waiting deadlocked queues.)
-    a_first = _world([[0, 0], [-1.5, 2.4]], [0, -0.35], [0, 0])
+    a_first = cars([[0, 0], [-1.5, 2.4]], [0, -0.35], [0, 0])
     gap, _ = leader_ahead(_tokens(a_first), 0.3, GuardConfig())
     assert np.isinf(gap[0])
-    b_first = _world([[-1.5, 2.4], [0, 0]], [-0.35, 0], [0, 0])
+    b_first = cars([[-1.5, 2.4], [0, 0]], [-0.35, 0], [0, 0])
     gap, _ = leader_ahead(_tokens(b_first), 0.3, GuardConfig())
     assert gap[0] < 1.0
-
-
-def _crowd(n: int, rng: np.random.Generator, yaw_sd: float):
-    """Token sets of n cars scattered over the pair scene's road (headings ~ N(0, yaw_sd)
-    rad, 0–25 m/s), all on its route."""
-    scene = pair_scene(FollowingPair("p", np.zeros(3), np.zeros(3), np.full(3, 50.0),
-                                     np.zeros(3), 4.5, 1.8, 4.5, 1.8))
-    world = _world(np.column_stack([rng.uniform(-100, 300, n), rng.uniform(-4, 4, n)]),
-                   rng.normal(0.0, yaw_sd, n), rng.uniform(0, 25, n))
-    return build_tokens(world, np.arange(n), StaticMap.build(scene.roadmap),
-                        scene.signals[:, 0], np.repeat(scene.routes[[0]], n, 0))
 
 
 def test_a_batch_guarded_on_two_threads_is_guarded_as_in_one_pass():
@@ -258,7 +240,7 @@ def test_a_batch_guarded_on_two_threads_is_guarded_as_in_one_pass():
 
     rng = np.random.default_rng(0)
     n = 2 * SPLIT_ROWS + 7
-    ts = _crowd(n, rng, 0.2)
+    ts = crowd(n, rng, 0.2)
     logits = torch.randn(n, len(VOCAB), generator=torch.Generator().manual_seed(0))
     leaders = (rng.uniform(2, 80, n), rng.uniform(0, 20, n))
     threads = torch.get_num_threads()
@@ -288,79 +270,6 @@ def test_a_batch_guarded_on_two_threads_is_guarded_as_in_one_pass():
     assert torch.equal(split_own[0], whole[0]) and torch.equal(split_own[1], whole[1])
 
 
-def test_route_keeping_in_blocks_of_targets_equals_one_pass():
-    from kigras_sumo.route_guard import ROW_BLOCK, route_violation
-
-    ts = _crowd(2 * ROW_BLOCK + 5, np.random.default_rng(1), 0.3)
-    args = (VOCAB.yaw_rate_values, 1.6, 30.0, 1.5)
-    blocks, whole = route_violation(ts, *args), route_violation(ts, *args, block=len(ts.map_mask))
-    assert torch.equal(blocks[0], whole[0]) and torch.equal(blocks[1], whole[1])
-    assert (whole[0] > 0).any() and (whole[0] == 0).any()  # some yaw rates leave the route
-
-
-def test_route_keeping_of_the_asked_yaw_rates_is_theirs_of_all():
-    """Asked for some yaw rates per target (those the fence leaves open), route keeping
-    gives their violations to the bit as when asked for all, inf for the rest; off_route
-    removes every yaw rate not asked and never all of those asked."""
-    from kigras_sumo.route_guard import ROW_BLOCK, off_route, route_violation
-
-    rng = np.random.default_rng(2)
-    ts = _crowd(2 * ROW_BLOCK + 5, rng, 0.3)
-    args = (VOCAB.yaw_rate_values, 1.6, 30.0, 1.5)
-    asked = rng.random((len(ts.map_mask), len(args[0]))) < 0.2
-    asked[:, 31] |= ~asked.any(1)  # at least one each …
-    asked[3] = False  # … but one target asked for none
-    whole, some = route_violation(ts, *args), route_violation(ts, *args, asked=asked)
-    assert torch.equal(some[0][torch.from_numpy(asked)], whole[0][torch.from_numpy(asked)])
-    assert torch.isinf(some[0][torch.from_numpy(~asked)]).all() and torch.equal(some[1], whole[1])
-    off = off_route(ts, *args, 0.5, asked=asked).numpy()
-    rows = asked.any(1) & some[1].numpy()  # asked for some, with a route in the tokens
-    assert rows.sum() > len(rows) // 2 and off[rows][~asked[rows]].all()
-    assert not (off | ~asked)[rows].all(1).any()  # something asked is always left
-    assert not off[3].any()  # asked for none: route keeping leaves the fence to decide
-
-
-def _open_ends_over_all_pieces(ts):
-    """Route keeping's open ends as first written: every piece's end against every route
-    piece's start, (B, M, M) — the reference of the compacted form."""
-    from kigras_sumo.types import MapType
-
-    b, m, v, _ = ts.map_vectors.shape
-    valid = ts.vector_mask
-    route = ts.map_on_route & (ts.map_type == MapType.LANE_CENTRE) & valid[..., 0]
-    n = np.maximum(valid.sum(-1), 1) - 1
-    end = np.take_along_axis(ts.map_vectors, n[..., None, None], 2)[:, :, 0, 2:]
-    start = np.where(route[..., None], ts.map_vectors[:, :, 0, :2], np.inf)
-    dx = end[:, :, None, 0] - start[:, None, :, 0]
-    dy = end[:, :, None, 1] - start[:, None, :, 1]
-    continued = (dx * dx + dy * dy < 0.25).any(-1)
-    last = np.zeros((b, m, v), bool)
-    np.put_along_axis(last, n[..., None], (route & ~continued)[..., None], 2)
-    return last.reshape(b, m * v)
-
-
-def test_open_ends_from_the_route_pieces_alone_equal_those_over_all_pieces():
-    from dataclasses import replace
-
-    from kigras_sumo.route_guard import _open_pieces
-
-    def _open_ends(ts):  # the pieces' open last vectors, spread over (B, M·V)
-        b, m, v, _ = ts.map_vectors.shape
-        opened, last = _open_pieces(ts)
-        out = np.zeros((b, m, v), bool)
-        np.put_along_axis(out, last[..., None], opened[..., None], 2)
-        return out.reshape(b, m * v)
-
-    rng = np.random.default_rng(2)
-    ts = _crowd(40, rng, 0.3)
-    some = replace(ts, map_on_route=ts.map_on_route & (rng.random(ts.map_on_route.shape) < 0.6))
-    for case in (ts, some):
-        found = _open_ends(case)
-        np.testing.assert_array_equal(found, _open_ends_over_all_pieces(case))
-        assert found.any()  # the lanes known stop somewhere
-    assert (_open_ends(some) & ~_open_ends(ts)).any()  # a piece left off the route opens one
-
-
 def test_near_a_diverge_the_lanes_two_changes_from_the_route_are_off_it():
     from sumo_helpers import sumo_on
 
@@ -381,7 +290,7 @@ def test_near_a_diverge_the_lanes_two_changes_from_the_route_are_off_it():
 def test_a_car_cutting_in_ahead_is_a_leader_before_it_is_in_the_lane():
     # ego at 25 m/s; 12 m ahead in the next lane (3.2 m left), a car at 18 m/s
     def gap(heading: float, cfg=GuardConfig()) -> float:
-        world = _world([[0, 0], [12, 3.2]], [0, heading], [25, 18])
+        world = cars([[0, 0], [12, 3.2]], [0, heading], [25, 18])
         return float(leader_ahead(_tokens(world), cfg.corridor_m, cfg)[0][0])
     cut_in = -np.arcsin(1.8 / 18)  # 1.8 m/s towards the ego's lane: in it within 1 s
     assert np.isfinite(gap(cut_in)) and gap(cut_in) < 8.0
@@ -398,7 +307,7 @@ def test_an_action_surely_kept_is_one_the_whole_mask_leaves_open():
 
     rng = np.random.default_rng(3)
     n = 150
-    ts = _crowd(n, rng, 0.3)
+    ts = crowd(n, rng, 0.3)
     leaders = (rng.uniform(2, 80, n), rng.uniform(0, 20, n))
     cfg = GuardConfig()
     own = own_rules(ts, cfg, VOCAB)
@@ -418,7 +327,7 @@ def test_steering_counted_at_the_open_yaw_rates_only_equals_all_of_them_counted(
     from kigras_sumo.guard import _open_counts, hard_lateral
     from kigras_sumo.side_guard import box_shapes, steering_counts
 
-    ts = _crowd(90, np.random.default_rng(5), 0.3)
+    ts = crowd(90, np.random.default_rng(5), 0.3)
     hard = hard_lateral(ts, GuardConfig(), VOCAB)
     assert hard is not None and 0 < hard.float().mean() < 1  # some open, some not
     w = VOCAB.yaw_rate_values
