@@ -27,8 +27,8 @@ def _committed() -> bool:
 
 @pytest.mark.skipif(not _committed(), reason="needs a git checkout")
 def test_heads_guard_imported_beside_this_tree_gives_its_masks():
+    from crowd import crowd
     from other_tree import converted, package_at
-    from test_guard import _crowd
 
     from kigras_sumo.actions import ActionVocab
     from kigras_sumo.guard import GuardConfig
@@ -38,7 +38,7 @@ def test_heads_guard_imported_beside_this_tree_gives_its_masks():
     assert name.startswith("kigras_at_") and package_at("HEAD") == name  # made once
     other = importlib.import_module(name + ".joint_guard")
     assert other.__file__ != importlib.import_module("kigras_sumo.joint_guard").__file__
-    ts, cfg, vocab = _crowd(30, np.random.default_rng(0), 0.2), GuardConfig(), ActionVocab()
+    ts, cfg, vocab = crowd(30, np.random.default_rng(0), 0.2), GuardConfig(), ActionVocab()
     theirs = other.first_look(converted(ts, name), converted(cfg, name),
                               converted(vocab, name))
     assert type(theirs).__module__ == name + ".joint_guard"
@@ -55,8 +55,8 @@ def test_heads_guard_imported_beside_this_tree_gives_its_masks():
 def test_same_draws_finds_heads_draws_on_a_capture_of_a_crowd(tmp_path):
     import pickle
 
+    from crowd import crowd
     from same_draws import main, outputs
-    from test_guard import _crowd
 
     from kigras_sumo.actions import ActionVocab
     from kigras_sumo.guard import GuardConfig
@@ -64,7 +64,7 @@ def test_same_draws_finds_heads_draws_on_a_capture_of_a_crowd(tmp_path):
     from kigras_sumo.sampling import SamplingConfig
 
     n, vocab = 30, ActionVocab()
-    ts = _crowd(n, np.random.default_rng(1), 0.2)  # every car its own world index
+    ts = crowd(n, np.random.default_rng(1), 0.2)  # every car its own world index
     logits = torch.randn(n, len(vocab), generator=torch.Generator().manual_seed(0))
     state = np.column_stack([np.zeros((n, 3)), ts.agent_velocity[:, 0, 0]])
     args = (logits, ts, GuardConfig(), vocab, SamplingConfig(), None, state,
