@@ -159,7 +159,7 @@ def hard_lateral(ts: TokenSet, cfg: GuardConfig, vocab: ActionVocab = ActionVoca
     off = (off_route(ts, w, cfg.route_margin_m, cfg.route_heading_deg, cfg.route_horizon_s,
                      cfg.route_tolerance_m, None if fenced is None else ~fenced.numpy())
            if cfg.keep_route else None)
-    return _first_wins(fenced, off)
+    return _either(fenced, off)  # route keeping leaves some of the fence's open ones
 
 
 @dataclass(frozen=True)
@@ -357,14 +357,11 @@ def _open_counts(ts: TokenSet, w: np.ndarray, margin_m: float, shapes: tuple[np.
     return torch.full(hard.shape, float("inf")).scatter_(1, cols, found)
 
 
-def _first_wins(first: torch.Tensor | None, second: torch.Tensor | None
-                ) -> torch.Tensor | None:
-    """Two (B, J) masks together, or ``first`` alone in the rows where together they
-    would remove everything (None: a rule that is off)."""
+def _either(first: torch.Tensor | None, second: torch.Tensor | None) -> torch.Tensor | None:
+    """Two (B, J) masks together (None: a rule that is off)."""
     if first is None or second is None:
         return second if first is None else first
-    both = first | second
-    return torch.where(both.all(-1, keepdim=True), first, both)
+    return first | second
 
 
 def _turning_on_the_spot(v: np.ndarray, cfg: GuardConfig, vocab: ActionVocab) -> torch.Tensor:
