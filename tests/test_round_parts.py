@@ -45,3 +45,11 @@ def test_best_ms_is_the_fastest_call():
 
     waits = iter([0.03, 0.004, 0.03])
     assert 4.0 <= best_ms(lambda: time.sleep(next(waits)), 3) < 25.0
+
+
+def test_the_floor_is_the_round_with_the_fusion_beside_the_first_look_for_free():
+    totals = {"beside_map": 8.0, "first_look_with_its_inputs": 5.0, "decide": 10.0}
+    out = summary(totals, wall_s=20.0, listener_s=13.0, rounds=40)["floor_ms_per_round"]
+    assert out["round"] == 500.0 and out["sumo_and_rest"] == 175.0
+    assert out["without_fusion"] == 425.0  # 3 s of fusion alone over 40 rounds
+    assert out["real_time_without_fusion"] == pytest.approx(20.0 / 17.0, abs=1e-3)

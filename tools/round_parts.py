@@ -11,7 +11,9 @@ first look run side by side (``beside_map``),
 the first look on its own thread, SUMO's leaders and fence, the KV cache, the draw and
 its second look; and per step the release checks, the moves, the CTRA integration
 (per decision instant, the shadow: ``sumo/shadow.py``). What
-the listener does not cover is SUMO's own step (``sumo_and_rest_s``). A sampling profiler
+the listener does not cover is SUMO's own step (``sumo_and_rest_s``). ``floor_ms_per_round``:
+the round as measured and the round without the fusion's cost (what no faster model can
+go below, :func:`floor`). A sampling profiler
 misreads this process (its threads trade the GIL; ``libsumo.simulationStep`` holds it):
 time it from inside, as here.
 
@@ -36,6 +38,7 @@ from bench_kinematics import emit, machine  # noqa: E402
 from guarded_city import add_city_args, guarded_city  # noqa: E402
 
 import kigras_sumo.sumo.controller as controller  # noqa: E402
+from kigras_sumo.constants import DT_MODEL  # noqa: E402
 
 MODULE_PARTS = ("read_agents", "route_mask", "read_signals", "build_tokens", "token_batch",
                 "with_far", "beside_map", "sumo_leaders", "carriageway_fence", "first_look",
@@ -101,7 +104,22 @@ def summary(totals: dict, wall_s: float, listener_s: float, rounds: int) -> dict
     per_round = {k: round(1e3 * v / max(rounds, 1), 1) for k, v in parts.items()}
     return {"wall_s": round(wall_s, 3), "listener_s": round(listener_s, 3),
             "sumo_and_rest_s": round(wall_s - listener_s, 3), "rounds": rounds,
-            "parts_s": parts, "parts_ms_per_round": per_round}
+            "parts_s": parts, "parts_ms_per_round": per_round,
+            "floor_ms_per_round": floor(totals, wall_s, listener_s, rounds)}
+
+
+def floor(totals: dict, wall_s: float, listener_s: float, rounds: int) -> dict:
+    """A round (ms) as measured, SUMO's own share of it, and the round the same code would
+    take if the model's fusion cost nothing: the segment where the fusion and the guard's
+    first look run side by side (``beside_map``) then lasts as long as the first look with
+    its inputs — a floor no faster model lowers, only a cheaper guard, listener or SUMO."""
+    per = lambda s: 1e3 * s / max(rounds, 1)  # noqa: E731
+    fusion_only = max(totals.get("beside_map", 0.0)
+                      - totals.get("first_look_with_its_inputs", 0.0), 0.0)
+    without = wall_s - fusion_only
+    return {"round": round(per(wall_s), 1), "sumo_and_rest": round(per(wall_s - listener_s), 1),
+            "without_fusion": round(per(without), 1),
+            "real_time_without_fusion": round(rounds * DT_MODEL / max(without, 1e-9), 3)}
 
 
 def main(argv: list[str] | None = None) -> int:

@@ -1,0 +1,116 @@
+"""What the model does when it sees SUMO's cars half a second late: the information a
+decision computed a round ahead would have (in another process, while SUMO steps).
+
+    python tools/stale_others.py SCENARIO.sumocfg [--predict cv|hold] [kigras-sumo run options]
+
+Runs ``kigras-sumo run`` with the *model's* tokens built from a world in which every
+vehicle and person the plugin does not drive is where it was at the previous decision
+instant — moved on by 0.5 s at its speed and heading then (``--predict cv``, the default)
+or left there (``hold``); the learned cars are where they are (a round ahead, their next
+states are known: CTRA of their own actions). The guard reads the world as it is, as it
+would in such a design. A vehicle not seen at the previous instant is where it is. Writes
+the run's ``summary.json`` with ``stale_others`` added: the predicted positions' error
+(m) against the true ones, over every predicted agent of every round, and the counts.
+Nothing of the package changes: the controller's ``build_tokens`` and ``token_batch`` are
+wrapped in this process only.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from pathlib import Path
+
+import numpy as np
+
+import kigras_sumo.sumo.controller as controller
+from kigras_sumo.atomic import atomic_write
+from kigras_sumo.constants import DT_MODEL
+from kigras_sumo.tokens import WorldState
+
+
+def predicted(world: WorldState, ids: np.ndarray, rows: np.ndarray, before: dict,
+              how: str) -> tuple[WorldState, np.ndarray]:
+    """``world`` (N agents) with every agent but ``rows`` (the driven, exact) and but those
+    absent from ``before`` (id → (x, y, yaw, v) at the previous instant) at its state
+    then, moved on DT_MODEL at constant velocity (``how`` "cv") or held ("hold"); and the
+    (n,) error (m) of those predicted positions."""
+    xy, yaw, speed = world.xy.copy(), world.yaw.copy(), world.speed.copy()
+    driven = np.zeros(len(ids), bool)
+    driven[rows] = True
+    stale = [i for i, v in enumerate(ids.tolist()) if not driven[i] and v in before]
+    if stale:
+        s = np.array([before[ids[i]] for i in stale])  # (n, 4)
+        step = DT_MODEL * s[:, 3] if how == "cv" else np.zeros(len(s))
+        xy[stale] = s[:, :2] + step[:, None] * np.stack([np.cos(s[:, 2]), np.sin(s[:, 2])], 1)
+        yaw[stale], speed[stale] = s[:, 2], s[:, 3]
+    err = np.hypot(*(xy[stale] - world.xy[stale]).T) if stale else np.zeros(0)
+    return WorldState(xy, yaw, speed, world.length, world.width, world.agent_type,
+                      world.valid), err
+
+
+class StaleTokens:
+    """The wrappers: ``read_agents`` keeps the ids of the world read, ``build_tokens``
+    builds the true tokens (returned: the guard's) and the stale ones (kept), and
+    ``token_batch`` hands the model the stale ones of the same call."""
+
+    def __init__(self, how: str) -> None:
+        self.how, self.before, self.ids = how, {}, None
+        self.pending: tuple = (None, None)
+        self.errors: list[np.ndarray] = []
+        self._read, self._build = controller.read_agents, controller.build_tokens
+        self._batch = controller.token_batch
+
+    def install(self) -> None:
+        controller.read_agents, controller.build_tokens = self.read, self.build
+        controller.token_batch = self.batch
+
+    def read(self, *args, **kwargs):
+        live = self._read(*args, **kwargs)
+        self.ids = live.ids
+        return live
+
+    def build(self, world, rows, *args, **kwargs):
+        true = self._build(world, rows, *args, **kwargs)
+        stale_world, err = predicted(world, self.ids, np.asarray(rows), self.before, self.how)
+        self.errors.append(err)
+        self.pending = (true, self._build(stale_world, rows, *args, **kwargs))
+        self.before = {v: (world.xy[i, 0], world.xy[i, 1], world.yaw[i], world.speed[i])
+                       for i, v in enumerate(self.ids.tolist())}
+        return true
+
+    def batch(self, ts, prev):
+        true, stale = self.pending
+        return self._batch(stale if ts is true else ts, prev)
+
+    def report(self) -> dict:
+        err = np.concatenate(self.errors) if self.errors else np.zeros(0)
+        q = (lambda p: round(float(np.percentile(err, p)), 3)) if len(err) else (lambda p: None)
+        return {"predict": self.how, "rounds": len(self.errors), "predicted": int(len(err)),
+                "error_m": {"mean": round(float(err.mean()), 3) if len(err) else None,
+                            "p50": q(50), "p95": q(95), "p99": q(99),
+                            "max": round(float(err.max()), 3) if len(err) else None}}
+
+
+def main(argv: list[str] | None = None) -> int:
+    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    p.add_argument("--predict", choices=("cv", "hold"), default="cv")
+    args, rest = p.parse_known_args(argv)
+    from kigras_sumo.cli import build_parser, main as cli_main
+
+    out = build_parser().parse_args(["run", *rest]).out
+    stale = StaleTokens(args.predict)
+    stale.install()
+    status = cli_main(["run", *rest])
+    path = Path(out) / "summary.json"
+    summary = json.loads(path.read_text())
+    summary["stale_others"] = stale.report()
+    with atomic_write(path, "w") as f:
+        json.dump(summary, f, indent=1)
+    print(json.dumps(summary["stale_others"]))
+    return status
+
+
+if __name__ == "__main__":
+    sys.exit(main())
