@@ -97,7 +97,8 @@ def main(argv: list[str] | None = None) -> int:
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("--predict", choices=("cv", "hold"), default="cv")
     args, rest = p.parse_known_args(argv)
-    from kigras_sumo.cli import build_parser, main as cli_main
+    from kigras_sumo.cli import build_parser
+    from kigras_sumo.cli import main as cli_main
 
     out = build_parser().parse_args(["run", *rest]).out
     stale = StaleTokens(args.predict)
