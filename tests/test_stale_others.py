@@ -31,3 +31,15 @@ def test_others_move_on_from_where_they_were_the_driven_and_the_new_stay_true():
     held, err = predicted(now, ids, np.array([2]), before, "hold")
     assert held.xy[0] == pytest.approx([4.0, 0.0]) and err == pytest.approx([6.0, 2.0])
     assert held.speed[0] == 10.0 and now.xy[0].tolist() == [10.0, 0.0]  # a copy
+
+
+def test_the_report_gives_the_error_quantiles_and_none_before_any_round():
+    from stale_others import StaleTokens
+
+    stale = StaleTokens("cv")
+    assert stale.report()["error_m"] == {} and stale.report()["predicted"] == 0
+    stale.errors = [np.array([0.0, 1.0]), np.array([2.0])]
+    out = stale.report()
+    assert out["predicted"] == 3 and out["rounds"] == 2
+    assert out["error_m"]["mean"] == 1.0 and out["error_m"]["max"] == 2.0
+    assert out["error_m"]["p50"] == 1.0

@@ -32,10 +32,10 @@ from kigras_sumo.tokens import WorldState
 
 def predicted(world: WorldState, ids: np.ndarray, rows: np.ndarray, before: dict,
               how: str) -> tuple[WorldState, np.ndarray]:
-    """``world`` (N agents) with every agent but ``rows`` (the driven, exact) and but those
-    absent from ``before`` (id → (x, y, yaw, v) at the previous instant) at its state
-    then, moved on DT_MODEL at constant velocity (``how`` "cv") or held ("hold"); and the
-    (n,) error (m) of those predicted positions."""
+    """``world`` (N agents, ``ids``) with every agent that is not driven (``rows``: exact)
+    and is in ``before`` (id → (x, y, yaw, v) at the previous instant) at its state then,
+    moved on DT_MODEL at constant velocity (``how`` "cv") or held ("hold"); and the (n,)
+    error (m) of those predicted positions against ``world``'s."""
     xy, yaw, speed = world.xy.copy(), world.yaw.copy(), world.speed.copy()
     driven = np.zeros(len(ids), bool)
     driven[rows] = True
@@ -86,11 +86,10 @@ class StaleTokens:
 
     def report(self) -> dict:
         err = np.concatenate(self.errors) if self.errors else np.zeros(0)
-        q = (lambda p: round(float(np.percentile(err, p)), 3)) if len(err) else (lambda p: None)
+        stats = {"mean": err.mean(), **{f"p{q}": np.percentile(err, q) for q in (50, 95, 99)},
+                 "max": err.max()} if len(err) else {}
         return {"predict": self.how, "rounds": len(self.errors), "predicted": int(len(err)),
-                "error_m": {"mean": round(float(err.mean()), 3) if len(err) else None,
-                            "p50": q(50), "p95": q(95), "p99": q(99),
-                            "max": round(float(err.max()), 3) if len(err) else None}}
+                "error_m": {k: round(float(v), 3) for k, v in stats.items()}}
 
 
 def main(argv: list[str] | None = None) -> int:
