@@ -256,6 +256,10 @@ def _add_run(sub: argparse._SubParsersAction) -> None:
                    help="SUMO's cars do not brake for learned ones that reach into their "
                         "lane from the next (SUMO gives a moved car no shadow lane; by "
                         "default the plugin holds them at their follow speed)")
+    p.add_argument("--ahead", action="store_true",
+                   help="compute each decision's model forward a round ahead, in a process "
+                        "of its own while SUMO steps (faster with many learned cars; the "
+                        "model then sees SUMO's vehicles 0.5 s ahead at constant velocity)")
     p.add_argument("--out", type=Path, default=Path("out/run_sumo"))
     p.set_defaults(run=_run_run)
 
@@ -274,7 +278,7 @@ def _run_run(args: argparse.Namespace) -> int:
             fraction=args.takeover if args.takeover is not None else 0.0,
             vtypes=tuple(v for v in (args.vtypes or "").split(",") if v), ids=args.ids,
             seed=args.seed, junctions=getattr(args, "junctions", "sumo"),
-            shadow=not getattr(args, "no_shadow", False),
+            shadow=not getattr(args, "no_shadow", False), ahead=getattr(args, "ahead", False),
             **({} if getattr(args, "fork_m", None) is None else {"fork_m": args.fork_m}))
     except ValueError as e:
         raise DataError("--takeover", str(e)) from None

@@ -258,7 +258,7 @@ def test_the_guards_first_look_beside_the_model_draws_what_it_draws_after_it(
         sim, monkeypatch):
     # the controller computes the guard's first look while the model's fusion runs
     # (parallel.beside_map); computed after it, on all threads, every action is the same
-    import kigras_sumo.sumo.controller as controller
+    import kigras_sumo.sumo.ahead as ahead
     from kigras_sumo.guard import GuardConfig
     from kigras_sumo.parallel import beside_map, thread_map
 
@@ -283,9 +283,9 @@ def test_the_guards_first_look_beside_the_model_draws_what_it_draws_after_it(
     threads = torch.get_num_threads()
     torch.set_num_threads(2)
     try:
-        monkeypatch.setattr(controller, "beside_map", counted)
+        monkeypatch.setattr(ahead, "beside_map", counted)
         beside, with_beside = run()
-        monkeypatch.setattr(controller, "beside_map", lambda fn, chunks, front: (
+        monkeypatch.setattr(ahead, "beside_map", lambda fn, chunks, front: (
             thread_map(fn, chunks, torch.get_num_threads()), front()))
         after, with_after = run()
     finally:

@@ -2,7 +2,8 @@
 
     python tools/bench_cosim.py [--grid 10] [--driven 0,100,500,1000] [--window 30]
                                 [--warmup 400] [--model PATH] [--guard] [--sublane M]
-                                [--junctions kigras|sumo] [--repeat N] [--out F]
+                                [--junctions kigras|sumo] [--ahead off|on|both]
+                                [--repeat N] [--out F]
 
 Builds (once, cached under ``out/bench_city``) a ``netgenerate`` grid of N × N signalised
 junctions (200 m blocks, 2 lanes per direction, 50 km/h) and ``randomTrips`` demand that
@@ -64,7 +65,8 @@ def make_city(folder: Path, n: int, period: float) -> Path:
 
 
 def run_once(cfg: Path, net, model, driven: int | None, warmup: float, window: float,
-             guard=None, sublane: float | None = None, junctions: str = "kigras") -> dict:
+             guard=None, sublane: float | None = None, junctions: str = "kigras",
+             ahead: bool = False) -> dict:
     """One libsumo run: warm up, attach (unless ``driven`` is None), time the window."""
     import libsumo as sim
 
@@ -80,7 +82,7 @@ def run_once(cfg: Path, net, model, driven: int | None, warmup: float, window: f
         if driven is not None:
             ctl = KigrasController(sim, model, net, TakeoverConfig(
                 fraction=1.0 if driven else 0.0, capacity=max(driven, 1),
-                junctions=junctions), guard=guard)
+                junctions=junctions, ahead=ahead), guard=guard)
             add_listener(sim, ctl)
         for _ in range(50):  # takeover needs 1 s of history; not timed (plain SUMO too)
             sim.simulationStep()
@@ -99,7 +101,8 @@ def run_once(cfg: Path, net, model, driven: int | None, warmup: float, window: f
             dec = ctl.counters.decisions - before
             out.update(driven_now=len(ctl.driven), driven_mean=float(np.mean(counts)),
                        decisions=dec, decisions_per_s=dec / wall,
-                       controller_errors=ctl.counters.errors)
+                       controller_errors=ctl.counters.errors,
+                       model_worker_failure=ctl.decider.failure)
         return out
     finally:
         if ctl is not None:
@@ -120,6 +123,9 @@ def main(argv: list[str] | None = None) -> int:
                    help="SUMO's lateral resolution (default: whole lanes), plain SUMO too")
     p.add_argument("--junctions", choices=("kigras", "sumo"), default="kigras",
                    help="who drives junction crossings (run's default: sumo)")
+    p.add_argument("--ahead", choices=("off", "on", "both"), default="off",
+                   help="the model's forward a round ahead in a process of its own (run "
+                        "--ahead); both: each count both ways, the ahead one as N_ahead")
     p.add_argument("--repeat", type=int, default=1,
                    help="sittings of plain SUMO and every count, one after the other (the "
                         "machine's speed drifts: the JSON adds each and their medians)")
@@ -138,12 +144,13 @@ def main(argv: list[str] | None = None) -> int:
     out = {"benchmark": "cosim", "machine": machine(), "grid": args.grid,
            "lanes": len(net.roadmap.lane_ids), "window_s": args.window, "warmup_s": args.warmup,
            "guard": args.guard, "sublane_m": args.sublane, "junctions": args.junctions,
+           "ahead": args.ahead,
            **repeats[0]}
     if args.repeat > 1:
         out["repeats"] = repeats
-        out["median"] = {str(n): {k: float(np.median([r["driven"][str(n)][k] for r in repeats]))
-                                  for k in ("real_time_factor", "wall_vs_plain_sumo")}
-                         for n in counts}
+        out["median"] = {key: {k: float(np.median([r["driven"][key][k] for r in repeats]))
+                               for k in ("real_time_factor", "wall_vs_plain_sumo")}
+                         for key in repeats[0]["driven"]}
     emit(out, args.out)
     return 0
 
@@ -152,11 +159,14 @@ def sitting(cfg: Path, net, model, counts: list[int], args, guard) -> dict:
     """Plain SUMO, then each count of driven vehicles, one after the other."""
     plain = run_once(cfg, net, model, None, args.warmup, args.window, sublane=args.sublane)
     runs = {}
+    ways = {"off": [False], "on": [True], "both": [False, True]}[args.ahead]
     for n in counts:
-        runs[str(n)] = r = run_once(cfg, net, model, n, args.warmup, args.window, guard,
-                                    args.sublane, args.junctions)
-        r["wall_vs_plain_sumo"] = r["wall_s"] / plain["wall_s"]
-        print(f"driven {n}: {r}", file=sys.stderr)
+        for ahead in ways:
+            key = f"{n}_ahead" if ahead and args.ahead == "both" else str(n)
+            runs[key] = r = run_once(cfg, net, model, n, args.warmup, args.window, guard,
+                                     args.sublane, args.junctions, ahead)
+            r["wall_vs_plain_sumo"] = r["wall_s"] / plain["wall_s"]
+            print(f"driven {key}: {r}", file=sys.stderr)
     return {"plain_sumo": plain, "driven": runs}
 
 

@@ -19,6 +19,8 @@ def add_city_args(p: argparse.ArgumentParser, window: float) -> None:
     p.add_argument("--window", type=float, default=window, help="timed simulated seconds")
     p.add_argument("--warmup", type=float, default=400.0, help="plain-SUMO seconds first")
     p.add_argument("--sublane", type=float, default=0.8, metavar="M")
+    p.add_argument("--ahead", action="store_true",
+                   help="the model a round ahead in a process of its own (run --ahead)")
 
 
 @contextmanager
@@ -54,7 +56,8 @@ def guarded_city(args: argparse.Namespace) -> Iterator[tuple]:
 
     with warm_city(args) as (sim, net, model):
         ctl = controller.KigrasController(sim, model, net, controller.TakeoverConfig(
-            fraction=1.0, capacity=args.driven, junctions="sumo"), guard=GuardConfig())
+            fraction=1.0, capacity=args.driven, junctions="sumo",
+            ahead=getattr(args, "ahead", False)), guard=GuardConfig())
         add_listener(sim, ctl)
         for _ in range(50):
             sim.simulationStep()

@@ -1,7 +1,8 @@
 """Where a guarded decision round's time goes, timed from inside the controller; prints JSON.
 
     python tools/round_parts.py [--grid 10] [--driven 500] [--window 20] [--warmup 400]
-                                [--sublane 0.8] [--capture F [--capture-round 40]] [--out F]
+                                [--sublane 0.8] [--ahead] [--capture F [--capture-round 40]]
+                                [--out F]
 
 On ``bench_cosim.py``'s city (the same cached network, demand, warm-up and attachment,
 ``--guard --junctions sumo``), the controller's parts are wrapped with timers for
@@ -16,6 +17,11 @@ the round as measured and the round without the fusion's cost (what no faster mo
 go below, :func:`floor`). A sampling profiler
 misreads this process (its threads trade the GIL; ``libsumo.simulationStep`` holds it):
 time it from inside, as here.
+
+``--ahead``: the model a round ahead in its worker process (``run --ahead``); the parts
+then include the worker's ``submit`` and the wait for its answer (``worker_wait``), and
+the next instant's predicted world (``next_world``; its tokens are among
+``build_tokens``).
 
 ``--capture F`` also saves the arguments of one guarded draw (``guarded_sample``: the
 token set, the logits, leaders, fence, the first look …; round ``--capture-round``) with
@@ -37,13 +43,17 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 from bench_kinematics import emit, machine  # noqa: E402
 from guarded_city import add_city_args, guarded_city  # noqa: E402
 
+import kigras_sumo.sumo.ahead as ahead  # noqa: E402
 import kigras_sumo.sumo.controller as controller  # noqa: E402
 from kigras_sumo.constants import DT_MODEL  # noqa: E402
 
-MODULE_PARTS = ("read_agents", "route_mask", "read_signals", "build_tokens", "token_batch",
-                "with_far", "beside_map", "sumo_leaders", "carriageway_fence", "first_look",
-                "guarded_sample")  # functions the controller module calls, by name
+MODULE_PARTS = ((controller, ("read_agents", "route_mask", "read_signals", "build_tokens",
+                              "with_far", "sumo_leaders", "carriageway_fence", "first_look",
+                              "guarded_sample")),
+                (ahead, ("token_batch", "beside_map")))  # functions these modules call, by name
+WORKER_PARTS = {"submit": "worker_submit", "collect": "worker_wait"}  # ahead: its worker's
 CONTROLLER_PARTS = {"_decide": "decide", "_first_look": "first_look_with_its_inputs",
+                    "_next_world": "next_world",
                     "_release_checks": "release_checks", "_paused_checks": "paused_checks",
                     "_select_new": "select_new", "_move": "move", "_integrate": "integrate",
                     "_take_over": "take_over", "_record_history": "record_history",
@@ -79,22 +89,30 @@ def capturing(fn, path: Path, at: int):
 def instrument(ctl, totals: dict, capture: Path | None = None, capture_round: int = 40):
     """Wrap the parts (module functions by name, the controller's methods) with timers;
     returns a function that undoes it."""
-    saved = {name: getattr(controller, name) for name in MODULE_PARTS}
-    for name, fn in saved.items():
+    saved = [(module, name, getattr(module, name)) for module, names in MODULE_PARTS
+             for name in names]
+    for module, name, fn in saved:
         wrapped = timed(fn, name, totals)
         if name == "guarded_sample" and capture is not None:
             wrapped = capturing(wrapped, capture, capture_round)
-        setattr(controller, name, wrapped)
+        setattr(module, name, wrapped)
     for name, key in CONTROLLER_PARTS.items():
         setattr(ctl, name, timed(getattr(ctl, name), key, totals))
-    ctl.cache.step = timed(ctl.cache.step, "cache", totals)
+    inner = [(ctl.decider.cache, {"step": "cache"})] if hasattr(ctl.decider, "cache") else []
+    if getattr(ctl.decider, "worker", None) is not None:
+        inner.append((ctl.decider.worker, WORKER_PARTS))
+    for obj, names in inner:
+        for name, key in names.items():
+            setattr(obj, name, timed(getattr(obj, name), key, totals))
 
     def undo():
-        for name, fn in saved.items():
-            setattr(controller, name, fn)
+        for module, name, fn in saved:
+            setattr(module, name, fn)
         for name in CONTROLLER_PARTS:
             ctl.__dict__.pop(name, None)
-        ctl.cache.__dict__.pop("step", None)
+        for obj, names in inner:
+            for name in names:
+                obj.__dict__.pop(name, None)
     return undo
 
 
@@ -116,6 +134,7 @@ def floor(totals: dict, wall_s: float, listener_s: float, rounds: int) -> dict:
     per = lambda s: 1e3 * s / max(rounds, 1)  # noqa: E731
     fusion_only = max(totals.get("beside_map", 0.0)
                       - totals.get("first_look_with_its_inputs", 0.0), 0.0)
+    fusion_only += totals.get("worker_wait", 0.0)  # --ahead: waiting for the model's worker
     without = wall_s - fusion_only
     return {"round": round(per(wall_s), 1), "sumo_and_rest": round(per(wall_s - listener_s), 1),
             "without_fusion": round(per(without), 1),

@@ -11,8 +11,9 @@ states are known: CTRA of their own actions). The guard reads the world as it is
 would in such a design. A vehicle not seen at the previous instant is where it is. Writes
 the run's ``summary.json`` with ``stale_others`` added: the predicted positions' error
 (m) against the true ones, over every predicted agent of every round, and the counts.
-Nothing of the package changes: the controller's ``build_tokens`` and ``token_batch`` are
-wrapped in this process only.
+Nothing of the package changes: the controller's ``build_tokens`` and the model's
+``token_batch`` (``sumo/ahead.py``) are wrapped in this process only. ``run --ahead``
+is this design built; this tool measured it first.
 """
 
 from __future__ import annotations
@@ -24,6 +25,7 @@ from pathlib import Path
 
 import numpy as np
 
+import kigras_sumo.sumo.ahead as ahead
 import kigras_sumo.sumo.controller as controller
 from kigras_sumo.atomic import atomic_write
 from kigras_sumo.constants import DT_MODEL
@@ -60,11 +62,11 @@ class StaleTokens:
         self.pending: tuple = (None, None)
         self.errors: list[np.ndarray] = []
         self._read, self._build = controller.read_agents, controller.build_tokens
-        self._batch = controller.token_batch
+        self._batch = ahead.token_batch
 
     def install(self) -> None:
         controller.read_agents, controller.build_tokens = self.read, self.build
-        controller.token_batch = self.batch
+        ahead.token_batch = self.batch
 
     def read(self, *args, **kwargs):
         live = self._read(*args, **kwargs)

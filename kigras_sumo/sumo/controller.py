@@ -32,10 +32,8 @@ from kigras_sumo.geometry import centre_to_front, yaw_to_sumo_angle
 from kigras_sumo.guard import GuardConfig
 from kigras_sumo.joint_guard import first_look, guarded_sample, slot_rows_of
 from kigras_sumo.kinematics import ctra_step
-from kigras_sumo.kvcache import TemporalCache
-from kigras_sumo.parallel import beside_map
-from kigras_sumo.rollout import token_batch
 from kigras_sumo.sampling import SamplingConfig, sample
+from kigras_sumo.sumo.ahead import AheadModel, HereModel, moved_on
 from kigras_sumo.sumo.guard_inputs import carriageway_fence, sumo_leaders
 from kigras_sumo.sumo.handback import hand_back, release_cause, retry_routes
 from kigras_sumo.sumo.handoff import conflict_ahead, handoff_distance, may_take_over
@@ -66,7 +64,7 @@ class KigrasController:
         self.sim, self.model, self.net = sim, model, net
         self.takeover, self.sampling, self.guard = takeover, sampling, guard
         self.static = StaticMap.build(net.roadmap)
-        self.cache = TemporalCache(model, takeover.capacity)
+        self.decider = (AheadModel if takeover.ahead else HereModel)(model, takeover.capacity)
         self.prev = torch.full((takeover.capacity,), model.cfg.start_token, dtype=torch.long)
         self.free = list(range(takeover.capacity))[::-1]
         self.driven: dict[str, Driven] = {}
@@ -107,6 +105,7 @@ class KigrasController:
             now = self.sim.simulation.getTime()
             if now < self._last_time - 1e-9:  # time ran backwards: a new simulation
                 self.driven.clear()
+                self.decider.close()
                 self.listener_id = None
                 self.dropped = True
                 return False
@@ -191,7 +190,7 @@ class KigrasController:
         sim = self.sim
         hist = self.history.pop(vid)
         slot = self.free.pop()
-        self.cache.reset(torch.tensor([slot]))
+        self.decider.reset(slot)
         a, b = hist[-2], hist[-1]  # the last history interval's action fills the U-embedding
         guess = np.array([(b[3] - a[3]) / DT_MODEL,
                           math.remainder(b[2] - a[2], 2 * math.pi) / DT_MODEL])
@@ -247,19 +246,17 @@ class KigrasController:
         world = live.world.with_states(rows, np.stack([self.driven[v].state for v in vids]))
         on_route = route_mask(self.sim, self.net, [(v, self.driven[v]) for v in vids],
                               self._lane_row, self.takeover.strategic_m)
-        ts = build_tokens(world, rows, self.static, read_signals(self.sim, self.net), on_route)
+        signals = read_signals(self.sim, self.net)
+        ts = build_tokens(world, rows, self.static, signals, on_route)
         slots = torch.tensor([self.driven[v].slot for v in vids])
-
-        batch = token_batch(ts, self.prev[slots])
         with torch.inference_mode():
             if self.guard is None:
-                h = self.model.encode(batch)[:, 0]
-                act = sample(self.cache.step(self.model, h, slots), self.sampling, self._gen)
+                logits, _ = self.decider.logits(vids, ts, self.prev[slots], slots)
+                act = sample(logits, self.sampling, self._gen)
             else:  # the guard's first look reads the world, not the logits: beside the model
-                chunks, join = self.model.encode_chunks(batch, torch.get_num_threads())
-                parts, (view, look, leaders, fence) = beside_map(
-                    self.model.fuse, chunks, lambda: self._first_look(ts, vids, rows, world, index))
-                logits = self.cache.step(self.model, join(parts)[:, 0], slots)
+                logits, (view, look, leaders, fence) = self.decider.logits(
+                    vids, ts, self.prev[slots], slots,
+                    lambda: self._first_look(ts, vids, rows, world, index))
                 draw = guarded_sample(logits, view, self.guard, self.vocab, self.sampling,
                                       self._gen, np.stack([self.driven[v].state for v in vids]),
                                       slot_rows_of(view, rows, len(world.valid)), leaders,
@@ -271,6 +268,17 @@ class KigrasController:
         for k, v in enumerate(vids):
             self.driven[v].action = u[k]
         self.counters.decisions += len(vids)
+        self.decider.ahead(vids, slots, act, lambda: build_tokens(
+            self._next_world(world, rows, vids), rows, self.static, signals, on_route))
+
+    def _next_world(self, world, rows: np.ndarray, vids: list[str]):
+        """The world a decision instant from now: the driven vehicles ``vids`` (at ``rows``)
+        where their actions take them (CTRA), every other agent moved on at constant
+        velocity (:mod:`kigras_sumo.sumo.ahead`)."""
+        cars = [self.driven[v] for v in vids]
+        end = ctra_step(np.stack([c.state for c in cars]), np.stack([c.action for c in cars]),
+                        DT_MODEL)
+        return moved_on(world, DT_MODEL).with_states(rows, end)
 
     def _first_look(self, ts, vids: list[str], rows: np.ndarray, world,
                     index: dict[str, int]):
@@ -363,6 +371,7 @@ class KigrasController:
         """Release every driven vehicle and stop listening."""
         for vid in list(self.driven):
             self.release(vid, "detach")
+        self.decider.close()
         self.counters.releases["detach"] += len(self.paused)  # SUMO drives them already
         self.paused.clear()
         self.history.clear()

@@ -135,4 +135,5 @@ def _counts(ctl: KigrasController, wall: float) -> dict:
             "decisions_per_s": c.decisions / wall if wall > 0 else None,
             "releases": dict(c.releases), "controller_errors": c.errors,
             "guarded_decisions": c.guarded, "second_looks": c.second_looks,
-            "redrawn_decisions": c.redrawn, "shadow_holds": c.shadow_holds}
+            "redrawn_decisions": c.redrawn, "shadow_holds": c.shadow_holds,
+            "model_worker_failure": ctl.decider.failure}

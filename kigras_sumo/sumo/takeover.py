@@ -36,6 +36,8 @@ class TakeoverConfig:
     # 150 m measured mixed on the freeway (docs/benchmarks.md, eighth session)
     shadow: bool = True  # SUMO's followers brake for learned cars reaching into their lane
     # (sumo/shadow.py: SUMO gives a moved car no shadow lane)
+    ahead: bool = False  # the model's forward a round ahead, in a process of its own while
+    # SUMO steps (sumo/ahead.py): SUMO's vehicles seen 0.5 s ahead at constant velocity
 
     def __post_init__(self) -> None:
         if not 0.0 <= self.fraction <= 1.0 or self.history_s < DT_MODEL or self.capacity < 1:

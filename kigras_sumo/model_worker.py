@@ -1,0 +1,193 @@
+"""The model in a process of its own, so that a decision can be computed while the
+simulator steps.
+
+libsumo holds the GIL for the whole of ``simulationStep`` (measured on ``bench_cosim``'s
+city, 1,190 vehicles: a Python thread beside it ran 17 % of the time), so a thread cannot
+run the model then; a process can, on the other core. :class:`ModelWorker` starts one —
+a fresh interpreter, ``python -m kigras_sumo.model_worker FD``, over a socket pair (a
+fork of a process whose torch has run deadlocks in OpenMP, and multiprocessing's spawn
+and fork server run the parent's main script again: a user's script without a
+``__main__`` guard would start its simulation twice) — hands it the model's
+configuration and weights once, and then takes *jobs*: a decision's token sets, previous
+actions and KV-cache slots, and the slots to forget first. The child keeps the KV cache
+(:class:`~kigras_sumo.kvcache.TemporalCache`) and answers each job with its logits, in
+the order the jobs came. Arrays go through the socket as raw bytes, not pickled (a
+405-car decision: 5 MB of tokens, 6.4 MB of logits).
+"""
+
+from __future__ import annotations
+
+import queue
+import socket
+import subprocess
+import sys
+import threading
+from dataclasses import fields
+from multiprocessing.connection import Connection
+
+import numpy as np
+import torch
+
+from kigras_sumo.tokens import TokenSet
+
+
+class WorkerError(RuntimeError):
+    """The worker failed a job or is gone; the caller decides in its own process."""
+
+
+def send_arrays(conn, header, arrays: list[np.ndarray]) -> None:
+    """``header`` (picklable) and ``arrays`` through ``conn``: their dtypes and shapes
+    pickled with the header, their bytes raw."""
+    arrays = [np.ascontiguousarray(a) for a in arrays]
+    conn.send((header, [(a.dtype.str, a.shape) for a in arrays]))
+    for a in arrays:
+        conn.send_bytes(memoryview(a.reshape(-1)).cast("B"))
+
+
+def recv_arrays(conn, message: tuple | None = None) -> tuple[object, list[np.ndarray]]:
+    """The header and arrays :func:`send_arrays` sent (``message``: its first part, if
+    read already)."""
+    header, specs = conn.recv() if message is None else message
+    out = []
+    for dtype, shape in specs:
+        a = np.empty(shape, np.dtype(dtype))
+        if a.nbytes:
+            conn.recv_bytes_into(memoryview(a.reshape(-1)).cast("B"))
+        else:
+            conn.recv_bytes()
+        out.append(a)
+    return header, out
+
+
+_TOKEN_FIELDS = [f.name for f in fields(TokenSet)]
+
+
+class ModelWorker:
+    """A child process holding ``model`` (a KigrasModel, its weights copied once) and a
+    KV cache of ``capacity`` slots, running torch on ``threads`` threads. :meth:`submit`
+    hands it a job and returns at once; :meth:`collect` waits for the oldest job's
+    logits. Jobs run one after another, in order. :meth:`close` (or the parent's exit:
+    the child reads the end of its socket) ends it."""
+
+    def __init__(self, model, capacity: int, threads: int = 1) -> None:
+        ours, theirs = socket.socketpair()
+        self._proc = subprocess.Popen([sys.executable, "-m", "kigras_sumo.model_worker",
+                                       str(theirs.fileno())], pass_fds=[theirs.fileno()])
+        theirs.close()
+        self._conn = Connection(ours.detach())
+        self.pending = 0  # jobs submitted, not yet collected
+        state = {k: v.detach().cpu().numpy() for k, v in model.state_dict().items()}
+        try:
+            send_arrays(self._conn, (model.cfg.to_dict(), list(state), capacity, threads),
+                        list(state.values()))
+        except OSError as e:
+            raise WorkerError(f"the model worker did not start: {e}") from None
+
+    def submit(self, ts: TokenSet, prev: np.ndarray, slots: np.ndarray,
+               resets: np.ndarray = np.zeros(0, np.int64)) -> None:
+        """A job: the logits of one decision step of the targets of ``ts`` (B, …), their
+        previous actions ``prev`` (B,) and cache ``slots`` (B,), after the cache forgot
+        ``resets`` (slots a new vehicle takes). Raises WorkerError if the child is gone."""
+        arrays = [getattr(ts, f) for f in _TOKEN_FIELDS]
+        try:
+            send_arrays(self._conn, "step", [np.asarray(prev, np.int64),
+                                             np.asarray(slots, np.int64),
+                                             np.asarray(resets, np.int64), *arrays])
+        except (OSError, ValueError) as e:
+            raise WorkerError(f"the model worker is gone: {e}") from None
+        self.pending += 1
+
+    def collect(self) -> torch.Tensor:
+        """(B, A) float32 logits of the oldest job not yet collected. Raises WorkerError
+        where the child failed that job or is gone."""
+        if not self.pending:
+            raise WorkerError("no job to collect")
+        self.pending -= 1
+        try:
+            status, arrays = recv_arrays(self._conn)
+        except (EOFError, OSError) as e:
+            raise WorkerError(f"the model worker is gone (exit code {self._proc.poll()}): "
+                              f"{e or 'pipe closed'}") from None
+        if status != "ok":
+            raise WorkerError(f"the model worker failed a job: {status}")
+        return torch.from_numpy(arrays[0])
+
+    def close(self) -> None:
+        """End the child (jobs not collected are dropped: it is killed, since an answer
+        it is writing would never be read)."""
+        if self.pending:
+            self._proc.kill()
+        else:
+            try:
+                self._conn.send(None)
+            except (OSError, ValueError):
+                pass
+        self._conn.close()
+        try:
+            self._proc.wait(5)
+        except subprocess.TimeoutExpired:
+            self._proc.kill()
+            self._proc.wait()
+
+    @property
+    def alive(self) -> bool:
+        return self._proc.poll() is None
+
+
+def _serve(conn) -> None:
+    """The child: build the model and its cache, then answer jobs until told to stop. A
+    thread of its own sends the answers: the parent may be sending the next job while an
+    answer is on its way, and two processes each blocked writing to the other would wait
+    for ever."""
+    from kigras_sumo.kvcache import TemporalCache
+    from kigras_sumo.model import KigrasModel, ModelConfig
+
+    (cfg, names, capacity, threads), weights = recv_arrays(conn)
+    torch.set_num_threads(threads)
+    model = KigrasModel(ModelConfig(**cfg))
+    model.load_state_dict({k: torch.from_numpy(w) for k, w in zip(names, weights, strict=True)})
+    model.eval()
+    cache = TemporalCache(model, capacity)
+    answers: queue.Queue = queue.Queue()
+    sender = threading.Thread(target=_send_answers, args=(conn, answers), daemon=True)
+    sender.start()
+    while True:
+        try:
+            msg = conn.recv()
+        except (EOFError, OSError):
+            break
+        if msg is None:
+            break
+        answers.put(_answer(conn, msg, model, cache))
+    answers.put(None)
+    sender.join()
+
+
+def _send_answers(conn, answers: queue.Queue) -> None:
+    """Send each (status, arrays) of ``answers`` until None (or the parent is gone)."""
+    while (answer := answers.get()) is not None:
+        try:
+            send_arrays(conn, *answer)
+        except OSError:
+            return
+
+
+def _answer(conn, msg, model, cache) -> tuple[str, list[np.ndarray]]:
+    """One job (its header ``msg`` already read): ("ok", [logits]), or the error."""
+    from kigras_sumo.rollout import token_batch
+
+    _, (prev, slots, resets, *tokens) = recv_arrays(conn, msg)
+    try:
+        with torch.inference_mode():
+            if len(resets):
+                cache.reset(torch.from_numpy(resets))
+            batch = token_batch(TokenSet(**dict(zip(_TOKEN_FIELDS, tokens, strict=True))),
+                                torch.from_numpy(prev))
+            rows = torch.from_numpy(slots)
+            logits = cache.step(model, model.encode(batch)[:, 0], rows)
+        return "ok", [logits.float().numpy()]
+    except Exception as e:  # noqa: BLE001 - a failed job is answered, the worker lives on
+        return f"{type(e).__name__}: {e}", []
+
+if __name__ == "__main__":
+    _serve(Connection(int(sys.argv[1])))

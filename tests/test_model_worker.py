@@ -1,0 +1,154 @@
+"""The model in a process of its own, and the controller's model a round ahead."""
+
+import numpy as np
+import pytest
+import torch
+
+from kigras_sumo.kvcache import TemporalCache
+from kigras_sumo.model import KigrasModel, ModelConfig
+from kigras_sumo.model_worker import ModelWorker, WorkerError
+from kigras_sumo.rollout import token_batch
+from kigras_sumo.sumo.ahead import AheadModel, HereModel, moved_on
+from kigras_sumo.tokens import TokenSet, WorldState
+
+NO_RESETS = np.zeros(0, np.int64)
+
+
+def tiny_model() -> KigrasModel:
+    torch.manual_seed(0)
+    return KigrasModel(ModelConfig(d_model=16, heads=2, fusion_layers=1, temporal_layers=1,
+                                   max_steps=6)).eval()
+
+
+def random_tokens(b: int, seed: int, ka: int = 5, m: int = 7, v: int = 3) -> TokenSet:
+    r = np.random.default_rng(seed)
+    f = lambda *s: r.standard_normal(s).astype(np.float32)  # noqa: E731
+    i = lambda hi, *s, dt=np.int8: r.integers(0, hi, s).astype(dt)  # noqa: E731
+    mask = np.ones((b, ka), bool)
+    mask[:, 3:] = r.random((b, ka - 3)) < 0.5
+    return TokenSet(agent_vectors=f(b, ka, 4, 4), agent_velocity=f(b, ka, 2),
+                    agent_type=i(3, b, ka), agent_mask=mask,
+                    agent_index=i(50, b, ka, dt=np.int32), map_vectors=f(b, m, v, 4),
+                    vector_mask=np.ones((b, m, v), bool), map_type=i(5, b, m),
+                    map_signal=i(5, b, m), map_on_route=i(2, b, m).astype(bool),
+                    map_mask=np.ones((b, m), bool), map_index=i(30, b, m, dt=np.int32))
+
+
+def here_logits(model, cache, ts, prev, slots) -> torch.Tensor:
+    with torch.inference_mode():
+        batch = token_batch(ts, torch.as_tensor(prev))
+        return cache.step(model, model.encode(batch)[:, 0], torch.as_tensor(slots))
+
+
+@pytest.fixture
+def worker():
+    w = ModelWorker(tiny_model(), capacity=8)
+    yield w
+    w.close()
+
+
+def test_the_workers_logits_are_this_processs_bit_for_bit_step_after_step(worker):
+    model = tiny_model()
+    cache = TemporalCache(model, 8)
+    slots = np.array([3, 0, 5])
+    for k in range(4):  # the worker's KV cache fills as this one does
+        ts, prev = random_tokens(3, k), np.array([7, 100, model.cfg.start_token])
+        worker.submit(ts, prev, slots)
+        assert torch.equal(worker.collect(), here_logits(model, cache, ts, prev, slots))
+    cache.reset(torch.tensor([0]))  # a new vehicle in slot 0
+    ts = random_tokens(3, 9)
+    worker.submit(ts, prev, slots, resets=np.array([0]))
+    assert torch.equal(worker.collect(), here_logits(model, cache, ts, prev, slots))
+
+
+def test_jobs_are_answered_in_order_and_a_failed_job_leaves_the_worker_running(worker):
+    a, b = random_tokens(2, 1), random_tokens(1, 2)
+    worker.submit(a, np.array([1, 2]), np.array([0, 1]))
+    worker.submit(b, np.array([3]), np.array([99]))  # no such slot: the job fails
+    worker.submit(b, np.array([3]), np.array([2]))
+    assert worker.collect().shape == (2, 3969)
+    with pytest.raises(WorkerError, match="failed a job"):
+        worker.collect()
+    assert worker.collect().shape == (1, 3969) and worker.alive
+
+
+def test_a_job_sent_while_the_last_answer_is_on_its_way_does_not_lock_both_processes(worker):
+    """Sending a large job while the worker writes a large answer nobody reads yet: each
+    would block writing to the other, were the answers not sent by a thread of their own."""
+    import threading
+    import time
+
+    big = random_tokens(2000, 3, ka=9, m=12, v=5)  # 2.5 MB of tokens, 32 MB of logits
+    slots, prev = np.arange(2000) % 8, np.ones(2000, np.int64)
+    done = []
+
+    def both():
+        worker.submit(big, prev, slots)
+        time.sleep(1.0)  # the answer is being written, and waits for a reader
+        worker.submit(big, prev, slots)
+        done.extend(worker.collect().shape for _ in range(2))
+
+    thread = threading.Thread(target=both, daemon=True)
+    thread.start()
+    thread.join(60)
+    assert done == [(2000, 3969)] * 2
+
+
+def test_a_worker_that_died_is_reported_not_waited_for(worker):
+    worker._proc.kill()
+    worker._proc.wait()
+    with pytest.raises(WorkerError, match="gone"):
+        worker.submit(random_tokens(1, 0), np.array([1]), np.array([0]))
+        worker.collect()
+
+
+def test_moved_on_is_constant_velocity():
+    w = WorldState(np.array([[0.0, 0.0], [10.0, 5.0]]), np.array([0.0, np.pi / 2]),
+                   np.array([4.0, 2.0]), np.ones(2), np.ones(2), np.zeros(2, np.int8),
+                   np.ones(2, bool))
+    m = moved_on(w, 0.5)
+    np.testing.assert_allclose(m.xy, [[2.0, 0.0], [10.0, 6.0]], atol=1e-12)
+    assert np.array_equal(m.yaw, w.yaw) and np.array_equal(m.speed, w.speed)
+
+
+def test_a_round_ahead_gives_the_logits_of_the_instant_where_the_prediction_was_right():
+    """The job ahead holds the next instant's tokens: the logits are those of deciding
+    then — with a vehicle taken over in between (a job of its own, its slot reset first),
+    and one released whose slot another takes."""
+    here, ahead = HereModel(tiny_model(), 8), AheadModel(tiny_model(), 8)
+    t0, t1, t2 = random_tokens(2, 0), random_tokens(3, 1), random_tokens(3, 2)
+    p0, p1, p2 = torch.tensor([1, 2]), torch.tensor([3, 4, 5]), torch.tensor([6, 7, 8])
+    beside = lambda: "beside"  # noqa: E731
+    try:
+        for d in (here, ahead):
+            d.reset(0), d.reset(1)
+        want = [here.logits(["a", "b"], t0, p0, torch.tensor([0, 1]))[0]]
+        got = [ahead.logits(["a", "b"], t0, p0, torch.tensor([0, 1]), beside)]
+        ahead.ahead(["a", "b"], torch.tensor([0, 1]), p1[:2], lambda: t1.rows([0, 1]))
+        for d in (here, ahead):
+            d.reset(2)  # "c" taken over
+        want.append(here.logits(["a", "b", "c"], t1, p1, torch.tensor([0, 1, 2]))[0])
+        got.append(ahead.logits(["a", "b", "c"], t1, p1, torch.tensor([0, 1, 2]), beside))
+        ahead.ahead(["a", "b", "c"], torch.tensor([0, 1, 2]), p2, lambda: t2)
+        for d in (here, ahead):
+            d.reset(1)  # "b" released, "d" takes its slot
+        want.append(here.logits(["a", "d", "c"], t2, p2, torch.tensor([0, 1, 2]))[0])
+        got.append(ahead.logits(["a", "d", "c"], t2, p2, torch.tensor([0, 1, 2]), beside))
+        assert all(extra == "beside" for _, extra in got) and ahead.failure is None
+        for (g, _), w in zip(got, want, strict=True):
+            torch.testing.assert_close(g, w, rtol=0, atol=1e-5)
+    finally:
+        ahead.close()
+
+
+def test_a_worker_that_dies_mid_run_hands_the_decisions_to_this_process():
+    ahead = AheadModel(tiny_model(), 8)
+    ts, prev, slots = random_tokens(2, 0), torch.tensor([1, 2]), torch.tensor([0, 1])
+    ahead.logits(["a", "b"], ts, prev, slots)
+    ahead.ahead(["a", "b"], slots, prev, lambda: ts)
+    ahead.worker._proc.kill()
+    for _ in range(3):  # the job ahead may have been answered before the kill
+        logits, _ = ahead.logits(["a", "b"], ts, prev, slots)
+        ahead.ahead(["a", "b"], slots, prev, lambda: ts)
+    assert ahead.failure and "gone" in ahead.failure and ahead.worker is None
+    assert logits.shape == (2, 3969) and torch.isfinite(logits).all()
