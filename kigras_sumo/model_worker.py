@@ -22,13 +22,13 @@ import socket
 import subprocess
 import sys
 import threading
-from dataclasses import fields
+from dataclasses import dataclass, fields
 from multiprocessing.connection import Connection
 
 import numpy as np
 import torch
 
-from kigras_sumo.tokens import TokenSet
+from kigras_sumo.tokens import StaticMap, TokenSet, WorldState, build_tokens
 
 
 class WorkerError(RuntimeError):
@@ -60,6 +60,20 @@ def recv_arrays(conn, message: tuple | None = None) -> tuple[object, list[np.nda
 
 
 _TOKEN_FIELDS = [f.name for f in fields(TokenSet)]
+_WORLD_FIELDS = [f.name for f in fields(WorldState)]
+
+
+@dataclass(frozen=True)
+class TokenInputs:
+    """What :func:`~kigras_sumo.tokens.build_tokens` builds B targets' tokens from, but the
+    static map: the ``world`` (A agents), the targets' world ``rows`` (B,), every lane's
+    ``signals`` (L,) int8 and the lanes on each target's route ``on_route`` (B, L) bool
+    (None: unknown). A few hundred kB where the tokens are megabytes."""
+
+    world: WorldState
+    rows: np.ndarray
+    signals: np.ndarray
+    on_route: np.ndarray | None
 
 
 class ModelWorker:
@@ -69,7 +83,8 @@ class ModelWorker:
     logits. Jobs run one after another, in order. :meth:`close` (or the parent's exit:
     the child reads the end of its socket) ends it."""
 
-    def __init__(self, model, capacity: int, threads: int = 1) -> None:
+    def __init__(self, model, capacity: int, threads: int = 1,
+                 static: StaticMap | None = None) -> None:
         ours, theirs = socket.socketpair()
         self._proc = subprocess.Popen([sys.executable, "-m", "kigras_sumo.model_worker",
                                        str(theirs.fileno())], pass_fds=[theirs.fileno()])
@@ -80,19 +95,27 @@ class ModelWorker:
         try:
             send_arrays(self._conn, (model.cfg.to_dict(), list(state), capacity, threads),
                         list(state.values()))
+            self._conn.send(static)  # once, for the jobs that send token inputs
         except OSError as e:
             raise WorkerError(f"the model worker did not start: {e}") from None
 
-    def submit(self, ts: TokenSet, prev: np.ndarray, slots: np.ndarray,
+    def submit(self, ts: TokenSet | TokenInputs, prev: np.ndarray, slots: np.ndarray,
                resets: np.ndarray = np.zeros(0, np.int64)) -> None:
-        """A job: the logits of one decision step of the targets of ``ts`` (B, …), their
-        previous actions ``prev`` (B,) and cache ``slots`` (B,), after the cache forgot
-        ``resets`` (slots a new vehicle takes). Raises WorkerError if the child is gone."""
-        arrays = [getattr(ts, f) for f in _TOKEN_FIELDS]
+        """A job: the logits of one decision step of B targets — their tokens ``ts``, or
+        the inputs the child builds them from (its ``static`` map needed) — their previous
+        actions ``prev`` (B,) and cache ``slots`` (B,), after the cache forgot ``resets``
+        (slots a new vehicle takes). Raises WorkerError if the child is gone."""
+        head = [np.asarray(prev, np.int64), np.asarray(slots, np.int64),
+                np.asarray(resets, np.int64)]
+        if isinstance(ts, TokenSet):
+            header, arrays = ("tokens",), [getattr(ts, f) for f in _TOKEN_FIELDS]
+        else:
+            route = None if ts.on_route is None else ts.on_route.shape
+            header = ("inputs", route)
+            arrays = [*(getattr(ts.world, f) for f in _WORLD_FIELDS), ts.rows, ts.signals,
+                      np.packbits(ts.on_route) if route else np.zeros(0, np.uint8)]
         try:
-            send_arrays(self._conn, "step", [np.asarray(prev, np.int64),
-                                             np.asarray(slots, np.int64),
-                                             np.asarray(resets, np.int64), *arrays])
+            send_arrays(self._conn, header, head + arrays)
         except (OSError, ValueError) as e:
             raise WorkerError(f"the model worker is gone: {e}") from None
         self.pending += 1
@@ -148,6 +171,7 @@ def _serve(conn) -> None:
     model.load_state_dict({k: torch.from_numpy(w) for k, w in zip(names, weights, strict=True)})
     model.eval()
     cache = TemporalCache(model, capacity)
+    static = conn.recv()
     answers: queue.Queue = queue.Queue()
     sender = threading.Thread(target=_send_answers, args=(conn, answers), daemon=True)
     sender.start()
@@ -158,7 +182,7 @@ def _serve(conn) -> None:
             break
         if msg is None:
             break
-        answers.put(_answer(conn, msg, model, cache))
+        answers.put(_answer(conn, msg, model, cache, static))
     answers.put(None)
     sender.join()
 
@@ -172,22 +196,37 @@ def _send_answers(conn, answers: queue.Queue) -> None:
             return
 
 
-def _answer(conn, msg, model, cache) -> tuple[str, list[np.ndarray]]:
+def _answer(conn, msg, model, cache, static) -> tuple[str, list[np.ndarray]]:
     """One job (its header ``msg`` already read): ("ok", [logits]), or the error."""
     from kigras_sumo.rollout import token_batch
 
-    _, (prev, slots, resets, *tokens) = recv_arrays(conn, msg)
+    header, (prev, slots, resets, *arrays) = recv_arrays(conn, msg)
     try:
+        ts = _tokens(header, arrays, static)
         with torch.inference_mode():
             if len(resets):
                 cache.reset(torch.from_numpy(resets))
-            batch = token_batch(TokenSet(**dict(zip(_TOKEN_FIELDS, tokens, strict=True))),
-                                torch.from_numpy(prev))
+            batch = token_batch(ts, torch.from_numpy(prev))
             rows = torch.from_numpy(slots)
             logits = cache.step(model, model.encode(batch)[:, 0], rows)
         return "ok", [logits.float().numpy()]
     except Exception as e:  # noqa: BLE001 - a failed job is answered, the worker lives on
         return f"{type(e).__name__}: {e}", []
+
+
+def _tokens(header: tuple, arrays: list[np.ndarray], static: StaticMap | None) -> TokenSet:
+    """A job's token sets: sent, or built from its :class:`TokenInputs`."""
+    if header[0] == "tokens":
+        return TokenSet(**dict(zip(_TOKEN_FIELDS, arrays, strict=True)))
+    if static is None:
+        raise ValueError("token inputs sent to a worker started without the static map")
+    n = len(_WORLD_FIELDS)
+    world = WorldState(*arrays[:n])
+    rows, signals, packed = arrays[n:]
+    route = header[1]
+    on_route = (np.unpackbits(packed, count=int(np.prod(route))).reshape(route).astype(bool)
+                if route else None)
+    return build_tokens(world, rows, static, signals, on_route)
 
 if __name__ == "__main__":
     _serve(Connection(int(sys.argv[1])))

@@ -61,6 +61,28 @@ def test_the_workers_logits_are_this_processs_bit_for_bit_step_after_step(worker
     assert torch.equal(worker.collect(), here_logits(model, cache, ts, prev, slots))
 
 
+def test_a_job_of_token_inputs_gives_the_logits_of_the_tokens_built_here():
+    from test_tokens import _grid_map, _world
+
+    from kigras_sumo.model_worker import TokenInputs
+    from kigras_sumo.tokens import StaticMap, build_tokens
+
+    rng = np.random.default_rng(4)
+    world, static = _world(rng), StaticMap.build(_grid_map())
+    rows = np.nonzero(world.valid)[0][:6]
+    signals = rng.integers(0, 5, static.num_lanes).astype(np.int8)
+    worker = ModelWorker(tiny_model(), capacity=8, static=static)
+    try:
+        for route in (rng.random((6, static.num_lanes)) > 0.5, None):
+            slots, prev = np.arange(6), np.arange(6) + 3
+            worker.submit(build_tokens(world, rows, static, signals, route), prev, slots,
+                          resets=slots)
+            worker.submit(TokenInputs(world, rows, signals, route), prev, slots, resets=slots)
+            assert torch.equal(worker.collect(), worker.collect())
+    finally:
+        worker.close()
+
+
 def test_jobs_are_answered_in_order_and_a_failed_job_leaves_the_worker_running(worker):
     a, b = random_tokens(2, 1), random_tokens(1, 2)
     worker.submit(a, np.array([1, 2]), np.array([0, 1]))

@@ -6,7 +6,8 @@ A round ahead: right after the decision at τ the controller knows where its lea
 will be at τ + 0.5 s (CTRA of the actions just drawn — exactly where it will put them)
 and predicts everything else (SUMO's vehicles and persons at constant velocity,
 :func:`moved_on`); the model's tokens for τ + 0.5 are built from that world and the
-forward runs in a :class:`~kigras_sumo.model_worker.ModelWorker` while SUMO steps
+forward runs in a :class:`~kigras_sumo.model_worker.ModelWorker` (which builds those
+tokens itself, from the world's few hundred kB) while SUMO steps
 (libsumo holds the GIL for its whole step: a thread could not). At τ + 0.5 the guard
 reads the world as it is and draws from those logits. Vehicles taken over since (no
 logits yet) are decided at the instant, in a small job of their own. Measured with
@@ -24,10 +25,10 @@ import numpy as np
 import torch
 
 from kigras_sumo.kvcache import TemporalCache
-from kigras_sumo.model_worker import ModelWorker, WorkerError
+from kigras_sumo.model_worker import ModelWorker, TokenInputs, WorkerError
 from kigras_sumo.parallel import beside_map
 from kigras_sumo.rollout import token_batch
-from kigras_sumo.tokens import TokenSet, WorldState
+from kigras_sumo.tokens import StaticMap, TokenSet, WorldState
 
 
 def moved_on(world: WorldState, h: float) -> WorldState:
@@ -39,9 +40,10 @@ def moved_on(world: WorldState, h: float) -> WorldState:
 
 
 class HereModel:
-    """The model and its KV cache (``capacity`` slots) in this process."""
+    """The model and its KV cache (``capacity`` slots) in this process (``static``, the
+    network's map, is not needed here)."""
 
-    def __init__(self, model, capacity: int) -> None:
+    def __init__(self, model, capacity: int, static: StaticMap | None = None) -> None:
         with torch.inference_mode(False):  # (made in a decision too: a worker failed)
             self.model, self.cache = model, TemporalCache(model, capacity)
         self.failure: str | None = None  # (AheadModel's: why it decides here)
@@ -64,7 +66,7 @@ class HereModel:
             return self.cache.step(self.model, join(parts)[:, 0], slots), extra
 
     def ahead(self, vids: list[str], slots: torch.Tensor, act: torch.Tensor,
-              next_tokens: Callable[[], TokenSet]) -> None:
+              next_inputs: Callable[[], TokenInputs]) -> None:
         """Nothing: this model decides at the instant."""
 
     def close(self) -> None:
@@ -72,13 +74,14 @@ class HereModel:
 
 
 class AheadModel:
-    """The model a round ahead in a :class:`ModelWorker` (which keeps the KV cache). Where
-    the worker fails, it is closed and every decision from then on is made here by a
-    :class:`HereModel` with an empty cache (``failure`` says why)."""
+    """The model a round ahead in a :class:`ModelWorker` (which keeps the KV cache and
+    builds the tokens of the next instant from their inputs and ``static``, the network's
+    map). Where the worker fails, it is closed and every decision from then on is made
+    here by a :class:`HereModel` with an empty cache (``failure`` says why)."""
 
-    def __init__(self, model, capacity: int) -> None:
+    def __init__(self, model, capacity: int, static: StaticMap | None = None) -> None:
         self.model, self.capacity = model, capacity
-        self.worker: ModelWorker | None = ModelWorker(model, capacity)
+        self.worker: ModelWorker | None = ModelWorker(model, capacity, static=static)
         self.here: HereModel | None = None
         self.failure: str | None = None
         self._resets: list[int] = []  # slots taken since the last job
@@ -121,19 +124,20 @@ class AheadModel:
         return out, extra
 
     def ahead(self, vids: list[str], slots: torch.Tensor, act: torch.Tensor,
-              next_tokens: Callable[[], TokenSet]) -> None:
-        """The job for the next instant: ``next_tokens()`` (the targets ``vids`` in the
-        world predicted then), ``act`` (B,) their previous actions then, their ``slots``."""
+              next_inputs: Callable[[], TokenInputs | TokenSet]) -> None:
+        """The job for the next instant: ``next_inputs()``, what the tokens of the targets
+        ``vids`` in the world predicted then are built from (or those tokens), ``act`` (B,)
+        their previous actions then, their ``slots``."""
         if self.here is not None:
             return
         try:
-            self._submit(next_tokens(), act, slots)
+            self._submit(next_inputs(), act, slots)
         except WorkerError as e:
             return self._fail(str(e))
         self._job = {key: row for row, key in enumerate(zip(vids, slots.tolist(), strict=True))}
         self._in_flight = True
 
-    def _submit(self, ts: TokenSet, prev: torch.Tensor, slots: torch.Tensor) -> None:
+    def _submit(self, ts: TokenSet | TokenInputs, prev: torch.Tensor, slots: torch.Tensor) -> None:
         self.worker.submit(ts, prev.numpy(), slots.numpy(), np.array(self._resets, np.int64))
         self._resets = []
 

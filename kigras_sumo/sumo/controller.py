@@ -32,6 +32,7 @@ from kigras_sumo.geometry import centre_to_front, yaw_to_sumo_angle
 from kigras_sumo.guard import GuardConfig
 from kigras_sumo.joint_guard import first_look, guarded_sample, slot_rows_of
 from kigras_sumo.kinematics import ctra_step
+from kigras_sumo.model_worker import TokenInputs
 from kigras_sumo.sampling import SamplingConfig, sample
 from kigras_sumo.sumo.ahead import AheadModel, HereModel, moved_on
 from kigras_sumo.sumo.guard_inputs import carriageway_fence, sumo_leaders
@@ -64,7 +65,8 @@ class KigrasController:
         self.sim, self.model, self.net = sim, model, net
         self.takeover, self.sampling, self.guard = takeover, sampling, guard
         self.static = StaticMap.build(net.roadmap)
-        self.decider = (AheadModel if takeover.ahead else HereModel)(model, takeover.capacity)
+        self.decider = (AheadModel if takeover.ahead else HereModel)(model, takeover.capacity,
+                                                                    self.static)
         self.prev = torch.full((takeover.capacity,), model.cfg.start_token, dtype=torch.long)
         self.free = list(range(takeover.capacity))[::-1]
         self.driven: dict[str, Driven] = {}
@@ -268,8 +270,8 @@ class KigrasController:
         for k, v in enumerate(vids):
             self.driven[v].action = u[k]
         self.counters.decisions += len(vids)
-        self.decider.ahead(vids, slots, act, lambda: build_tokens(
-            self._next_world(world, rows, vids), rows, self.static, signals, on_route))
+        self.decider.ahead(vids, slots, act, lambda: TokenInputs(
+            self._next_world(world, rows, vids), rows, signals, on_route))
 
     def _next_world(self, world, rows: np.ndarray, vids: list[str]):
         """The world a decision instant from now: the driven vehicles ``vids`` (at ``rows``)
