@@ -114,15 +114,30 @@ class ModelWorker:
             header = ("inputs", route)
             arrays = [*(getattr(ts.world, f) for f in _WORLD_FIELDS), ts.rows, ts.signals,
                       np.packbits(ts.on_route) if route else np.zeros(0, np.uint8)]
+        self._send(header, head + arrays)
+
+    def submit_look(self, view: TokenSet, cfg, leaders: tuple[np.ndarray, ...] | None,
+                    fence: tuple[np.ndarray, ...] | None) -> None:
+        """A job: the guard's first look (:func:`~kigras_sumo.joint_guard.first_look` with
+        ``cfg``, a GuardConfig) at the targets of ``view`` with their ``leaders`` and
+        ``fence`` (None: none) — numpy on small arrays, which holds the GIL: two processes
+        share it where two threads cannot."""
+        parts = [() if x is None else tuple(x) for x in (leaders, fence)]
+        header = ("look", cfg, *(None if x is None else len(p) for x, p in
+                                 zip((leaders, fence), parts, strict=True)))
+        self._send(header, [getattr(view, f) for f in _TOKEN_FIELDS] + [*parts[0], *parts[1]])
+
+    def _send(self, header, arrays: list[np.ndarray]) -> None:
         try:
-            send_arrays(self._conn, header, head + arrays)
+            send_arrays(self._conn, header, arrays)
         except (OSError, ValueError) as e:
             raise WorkerError(f"the model worker is gone: {e}") from None
         self.pending += 1
 
-    def collect(self) -> torch.Tensor:
-        """(B, A) float32 logits of the oldest job not yet collected. Raises WorkerError
-        where the child failed that job or is gone."""
+    def collect(self):
+        """The answer to the oldest job not yet collected: (B, A) float32 logits, or for
+        :meth:`submit_look` the :class:`~kigras_sumo.joint_guard.FirstLook`. Raises
+        WorkerError where the child failed that job or is gone."""
         if not self.pending:
             raise WorkerError("no job to collect")
         self.pending -= 1
@@ -131,9 +146,17 @@ class ModelWorker:
         except (EOFError, OSError) as e:
             raise WorkerError(f"the model worker is gone (exit code {self._proc.poll()}): "
                               f"{e or 'pipe closed'}") from None
-        if status != "ok":
-            raise WorkerError(f"the model worker failed a job: {status}")
-        return torch.from_numpy(arrays[0])
+        if status[0] != "ok":
+            raise WorkerError(f"the model worker failed a job: {status[0]}")
+        if status[1] == "logits":
+            return torch.from_numpy(arrays[0])
+        from kigras_sumo.guard import OwnRules
+        from kigras_sumo.joint_guard import FirstLook
+
+        unsafe, hard, curve = arrays
+        return FirstLook(torch.from_numpy(unsafe),
+                         OwnRules(None if status[2] else torch.from_numpy(hard),
+                                  None if status[3] else curve))
 
     def close(self) -> None:
         """End the child (jobs not collected are dropped: it is killed, since an answer
@@ -196,22 +219,49 @@ def _send_answers(conn, answers: queue.Queue) -> None:
             return
 
 
-def _answer(conn, msg, model, cache, static) -> tuple[str, list[np.ndarray]]:
-    """One job (its header ``msg`` already read): ("ok", [logits]), or the error."""
+def _answer(conn, msg, model, cache, static) -> tuple[tuple, list[np.ndarray]]:
+    """One job (its header ``msg`` already read): (("ok", kind, …), arrays), or the
+    error."""
+    header, arrays = recv_arrays(conn, msg)
+    try:
+        if header[0] == "look":
+            return _look(header, arrays)
+        return ("ok", "logits"), [_logits(header, arrays, model, cache, static)]
+    except Exception as e:  # noqa: BLE001 - a failed job is answered, the worker lives on
+        return (f"{type(e).__name__}: {e}",), []
+
+
+def _logits(header, arrays, model, cache, static) -> np.ndarray:
+    """(B, A) float32: a decision step of the model (its KV cache)."""
     from kigras_sumo.rollout import token_batch
 
-    header, (prev, slots, resets, *arrays) = recv_arrays(conn, msg)
-    try:
-        ts = _tokens(header, arrays, static)
-        with torch.inference_mode():
-            if len(resets):
-                cache.reset(torch.from_numpy(resets))
-            batch = token_batch(ts, torch.from_numpy(prev))
-            rows = torch.from_numpy(slots)
-            logits = cache.step(model, model.encode(batch)[:, 0], rows)
-        return "ok", [logits.float().numpy()]
-    except Exception as e:  # noqa: BLE001 - a failed job is answered, the worker lives on
-        return f"{type(e).__name__}: {e}", []
+    prev, slots, resets, *arrays = arrays
+    ts = _tokens(header, arrays, static)
+    with torch.inference_mode():
+        if len(resets):
+            cache.reset(torch.from_numpy(resets))
+        batch = token_batch(ts, torch.from_numpy(prev))
+        logits = cache.step(model, model.encode(batch)[:, 0], torch.from_numpy(slots))
+    return logits.float().numpy()
+
+
+def _look(header, arrays) -> tuple[tuple, list[np.ndarray]]:
+    """The guard's first look of a :meth:`ModelWorker.submit_look` job."""
+    from kigras_sumo.actions import ActionVocab
+    from kigras_sumo.joint_guard import first_look
+
+    _, cfg, n_leaders, n_fence = header
+    k = len(_TOKEN_FIELDS)
+    view = TokenSet(**dict(zip(_TOKEN_FIELDS, arrays[:k], strict=True)))
+    rest = arrays[k:]
+    leaders = None if n_leaders is None else tuple(rest[:n_leaders])
+    fence = None if n_fence is None else tuple(rest[len(rest) - n_fence:])
+    with torch.inference_mode():
+        look = first_look(view, cfg, ActionVocab(), leaders, fence)
+    hard, curve = look.own.hard, look.own.curve
+    return (("ok", "look", hard is None, curve is None),
+            [look.unsafe.numpy(), np.zeros(0, bool) if hard is None else hard.numpy(),
+             np.zeros(0) if curve is None else np.asarray(curve)])
 
 
 def _tokens(header: tuple, arrays: list[np.ndarray], static: StaticMap | None) -> TokenSet:

@@ -10,7 +10,10 @@ from kigras_sumo.sumo.controller import attach
 
 @pytest.mark.parametrize("guard,step_length", [(GuardConfig(), 0.1), (None, 1.0)])
 def test_decisions_a_round_ahead_drive_as_many_cars_without_errors(sim, guard,  # noqa: F811
-                                                                   step_length):
+                                                                   step_length, monkeypatch):
+    import kigras_sumo.sumo.ahead as ahead
+
+    monkeypatch.setattr(ahead, "LOOK_SPLIT_ROWS", 2)  # the guard's first look shared too
     _start(sim, step_length)
     ctl = attach(sim, _model(), guard=guard, fraction=1.0, ahead=True)
     for _ in range(round(30 / step_length)):

@@ -174,3 +174,46 @@ def test_a_worker_that_dies_mid_run_hands_the_decisions_to_this_process():
         ahead.ahead(["a", "b"], slots, prev, lambda: ts)
     assert ahead.failure and "gone" in ahead.failure and ahead.worker is None
     assert logits.shape == (2, 3969) and torch.isfinite(logits).all()
+
+
+def _road_tokens(n: int, seed: int):
+    """Tokens of ``n`` cars, all targets, on the three-lane road of the car-following scenes,
+    and SUMO-like leaders and carriageway fences for them."""
+    from kigras_sumo.data.carfollowing import FollowingPair, pair_scene
+    from kigras_sumo.tokens import StaticMap, build_tokens
+    from kigras_sumo.types import AgentType
+
+    r = np.random.default_rng(seed)
+    scene = pair_scene(FollowingPair("p", np.zeros(3), np.zeros(3), np.full(3, 500.0),
+                                     np.zeros(3), 4.5, 1.8, 4.5, 1.8))
+    xy = np.column_stack([r.uniform(0, 300, n), r.choice([-3.7, 0.0, 3.7], n)
+                          + r.normal(0, 0.3, n)])
+    world = WorldState(xy, r.normal(0, 0.05, n), r.uniform(0, 25, n), np.full(n, 4.5),
+                       np.full(n, 1.8), np.full(n, AgentType.VEHICLE, np.int8), np.ones(n, bool))
+    ts = build_tokens(world, np.arange(n), StaticMap.build(scene.roadmap), scene.signals[:, 0],
+                      np.ones((n, 3), bool))
+    leaders = (r.uniform(5, 200, n), r.uniform(0, 20, n))
+    fence = (r.uniform(0.1, 3, n), r.uniform(0.1, 3, n), r.normal(0, 0.05, n), np.zeros(n))
+    return ts, leaders, fence
+
+
+def test_the_guards_first_look_shared_with_the_worker_is_the_look_of_one_pass(monkeypatch):
+    import kigras_sumo.sumo.ahead as ahead_module
+    from kigras_sumo.actions import ActionVocab
+    from kigras_sumo.guard import GuardConfig
+    from kigras_sumo.joint_guard import first_look
+
+    monkeypatch.setattr(ahead_module, "LOOK_SPLIT_ROWS", 4)
+    ts, leaders, fence = _road_tokens(30, 5)
+    cfg, vocab = GuardConfig(), ActionVocab()
+    ahead = AheadModel(tiny_model(), 8)
+    try:
+        for lead, fen in ((leaders, fence), (None, None)):
+            want = first_look(ts, cfg, vocab, lead, fen)
+            got = ahead.first_look(first_look, ts, cfg, vocab, lead, fen)
+            assert torch.equal(got.unsafe, want.unsafe) and got.unsafe.any()
+            assert torch.equal(got.own.hard, want.own.hard)
+            np.testing.assert_array_equal(got.own.curve, want.own.curve)
+        assert ahead.failure is None and not ahead._early
+    finally:
+        ahead.close()

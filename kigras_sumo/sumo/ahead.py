@@ -18,17 +18,23 @@ constant velocity), twelve freeway hours: 16 collisions in 34,351 driven km agai
 
 from __future__ import annotations
 
+from collections import deque
 from collections.abc import Callable
 from typing import Any
 
 import numpy as np
 import torch
 
+from kigras_sumo.guard import OwnRules, take_rows
+from kigras_sumo.joint_guard import FirstLook
 from kigras_sumo.kvcache import TemporalCache
 from kigras_sumo.model_worker import ModelWorker, TokenInputs, WorkerError
 from kigras_sumo.parallel import beside_map
 from kigras_sumo.rollout import token_batch
 from kigras_sumo.tokens import StaticMap, TokenSet, WorldState
+
+LOOK_SHARE = 0.45  # of the guard's first look in the worker (it unpacks and packs too) …
+LOOK_SPLIT_ROWS = 64  # … from this many targets on
 
 
 def moved_on(world: WorldState, h: float) -> WorldState:
@@ -69,6 +75,12 @@ class HereModel:
               next_inputs: Callable[[], TokenInputs]) -> None:
         """Nothing: this model decides at the instant."""
 
+    @staticmethod
+    def first_look(look: Callable, view: TokenSet, cfg, vocab, leaders, fence):
+        """``look(view, cfg, vocab, leaders, fence)``: the guard's first look
+        (:func:`~kigras_sumo.joint_guard.first_look`), here."""
+        return look(view, cfg, vocab, leaders, fence)
+
     def close(self) -> None:
         """Nothing to end."""
 
@@ -87,6 +99,7 @@ class AheadModel:
         self._resets: list[int] = []  # slots taken since the last job
         self._job: dict[tuple[str, int], int] = {}  # (vehicle, slot) → row of the job ahead
         self._in_flight = False  # a job ahead is submitted and not yet collected
+        self._early: deque = deque()  # answers collected before they were wanted, in order
 
     def reset(self, slot: int) -> None:
         """A new vehicle takes cache ``slot``: the job ahead's row for it is void."""
@@ -116,12 +129,31 @@ class AheadModel:
         extra = beside() if beside is not None else None
         out = torch.empty(len(vids), self.model.cfg.num_actions)
         if in_flight:  # the worker answers in order: the job ahead first
-            got = self.worker.collect()
+            got = self._collect()
             out[ready] = got[[self._job[keys[k]] for k in ready]]
         if len(new):
-            out[new] = self.worker.collect()
+            out[new] = self._collect()
         self._job = {}
         return out, extra
+
+    def first_look(self, look: Callable, view: TokenSet, cfg, vocab, leaders, fence):
+        """As :meth:`HereModel.first_look`, the last LOOK_SHARE of the rows in the worker
+        while ``look`` takes the others here (the rules of a row read only that row)."""
+        n = len(view.agent_mask)
+        if self.here is not None or n < LOOK_SPLIT_ROWS:
+            return look(view, cfg, vocab, leaders, fence)
+        k = n - round(LOOK_SHARE * n)
+        theirs = slice(k, None)
+        self.worker.submit_look(view.rows(theirs), cfg, take_rows(leaders, theirs),
+                                take_rows(fence, theirs))
+        mine = look(view.rows(slice(k)), cfg, vocab, take_rows(leaders, slice(k)),
+                    take_rows(fence, slice(k)))
+        while self.worker.pending > 1:  # the answers before the look's
+            self._early.append(self.worker.collect())
+        return joined_looks(mine, self.worker.collect())
+
+    def _collect(self):
+        return self._early.popleft() if self._early else self.worker.collect()
 
     def ahead(self, vids: list[str], slots: torch.Tensor, act: torch.Tensor,
               next_inputs: Callable[[], TokenInputs | TokenSet]) -> None:
@@ -148,6 +180,15 @@ class AheadModel:
 
     def close(self) -> None:
         """End the worker."""
+        self._early.clear()
         if self.worker is not None:
             self.worker.close()
             self.worker = None
+
+
+def joined_looks(first: FirstLook, second: FirstLook) -> FirstLook:
+    """The first looks of two sets of rows, one after the other."""
+    join = lambda a, b, cat: None if a is None else cat([a, b])  # noqa: E731
+    own = OwnRules(join(first.own.hard, second.own.hard, torch.cat),
+                   join(first.own.curve, second.own.curve, np.concatenate))
+    return FirstLook(torch.cat([first.unsafe, second.unsafe]), own)

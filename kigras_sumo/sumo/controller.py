@@ -297,7 +297,8 @@ class KigrasController:
         widths = [self.driven[v].width for v in vids]
         fence = (carriageway_fence(self.sim, vids, widths, self._carriage)
                  if self.guard.lane_fence else None)
-        return view, first_look(view, self.guard, self.vocab, leaders, fence), leaders, fence
+        look = self.decider.first_look(first_look, view, self.guard, self.vocab, leaders, fence)
+        return view, look, leaders, fence
 
     def _move(self) -> None:
         if not self.driven:
