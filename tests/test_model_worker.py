@@ -133,6 +133,16 @@ def test_moved_on_is_constant_velocity():
     assert np.array_equal(m.yaw, w.yaw) and np.array_equal(m.speed, w.speed)
 
 
+def test_the_next_world_puts_the_driven_where_their_actions_take_them():
+    from kigras_sumo.sumo.ahead import next_world
+
+    w = WorldState(np.array([[0.0, 0.0], [10.0, 5.0]]), np.zeros(2), np.array([10.0, 2.0]),
+                   np.ones(2), np.ones(2), np.zeros(2, np.int8), np.ones(2, bool))
+    n = next_world(w, np.array([0]), np.array([[0.0, 0.0, 0.0, 10.0]]), np.array([[2.0, 0.0]]))
+    np.testing.assert_allclose(n.xy, [[5.25, 0.0], [11.0, 5.0]], atol=1e-9)  # v·t + a·t²/2
+    np.testing.assert_allclose(n.speed, [11.0, 2.0])
+
+
 def test_a_round_ahead_gives_the_logits_of_the_instant_where_the_prediction_was_right():
     """The job ahead holds the next instant's tokens: the logits are those of deciding
     then — with a vehicle taken over in between (a job of its own, its slot reset first),

@@ -49,11 +49,10 @@ from kigras_sumo.constants import DT_MODEL  # noqa: E402
 
 MODULE_PARTS = ((controller, ("read_agents", "route_mask", "read_signals", "build_tokens",
                               "with_far", "sumo_leaders", "carriageway_fence", "first_look",
-                              "guarded_sample")),
+                              "guarded_sample", "next_world")),
                 (ahead, ("token_batch", "beside_map")))  # functions these modules call, by name
 WORKER_PARTS = {"submit": "worker_submit", "collect": "worker_wait"}  # ahead: its worker's
 CONTROLLER_PARTS = {"_decide": "decide", "_first_look": "first_look_with_its_inputs",
-                    "_next_world": "next_world",
                     "_release_checks": "release_checks", "_paused_checks": "paused_checks",
                     "_select_new": "select_new", "_move": "move", "_integrate": "integrate",
                     "_take_over": "take_over", "_record_history": "record_history",

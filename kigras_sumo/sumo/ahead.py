@@ -25,8 +25,10 @@ from typing import Any
 import numpy as np
 import torch
 
+from kigras_sumo.constants import DT_MODEL
 from kigras_sumo.guard import OwnRules, take_rows
 from kigras_sumo.joint_guard import FirstLook
+from kigras_sumo.kinematics import ctra_step
 from kigras_sumo.kvcache import TemporalCache
 from kigras_sumo.model_worker import ModelWorker, TokenInputs, WorkerError
 from kigras_sumo.parallel import beside_map
@@ -43,6 +45,14 @@ def moved_on(world: WorldState, h: float) -> WorldState:
     step = (h * world.speed)[:, None] * np.stack([np.cos(world.yaw), np.sin(world.yaw)], 1)
     return WorldState(world.xy + step, world.yaw, world.speed, world.length, world.width,
                       world.agent_type, world.valid)
+
+
+def next_world(world: WorldState, rows: np.ndarray, states: np.ndarray, actions: np.ndarray,
+               h: float = DT_MODEL) -> WorldState:
+    """The world ``h`` s from now: the driven agents ``rows`` (n,) from ``states`` (n, 4:
+    x, y, yaw, v) where ``actions`` (n, 2: a, ω) take them (CTRA, exactly where the
+    controller will put them), every other agent :func:`moved_on`."""
+    return moved_on(world, h).with_states(rows, ctra_step(states, actions, h))
 
 
 class HereModel:

@@ -6,13 +6,15 @@ per vehicle, signal states) — and only when someone is driven or waiting for t
 records the states of candidate vehicles, takes over a candidate once it has ``history_s``
 of history (its last history interval's action, snapped to the vocabulary, is the first
 U-embedding; the KV cache starts empty, like a training window), decides for all driven
-vehicles in one batched forward at every decision instant inside the step, integrates
-CTRA over the step and moves each vehicle with ``moveToXY`` (front bumper, SUMO angle,
-keepRoute=2). While driven: speed mode 0, lane-change mode 0, the speed-factor cap lifted;
-all restored on release. Release checks run every step. With ``junctions="sumo"`` (the
-default) a driven car is handed to SUMO shortly before each junction link with foes and
-taken over again behind it (:mod:`kigras_sumo.sumo.handoff`). The listener never raises into
-SUMO; it returns True, or False to be dropped once its simulation is gone.
+vehicles in one batched forward at every decision instant inside the step (with
+``TakeoverConfig.ahead``, a round ahead in a worker process while SUMO steps:
+:mod:`kigras_sumo.sumo.ahead`), integrates CTRA over the step and moves each vehicle
+with ``moveToXY`` (front bumper, SUMO angle, keepRoute=2). While driven: speed mode 0,
+lane-change mode 0, the speed-factor cap lifted; all restored on release. Release checks
+run every step. With ``junctions="sumo"`` (the default) a driven car is handed to SUMO
+shortly before each junction link with foes and taken over again behind it
+(:mod:`kigras_sumo.sumo.handoff`). The listener never raises into SUMO; it returns True,
+or False to be dropped once its simulation is gone.
 """
 
 from __future__ import annotations
@@ -34,7 +36,7 @@ from kigras_sumo.joint_guard import first_look, guarded_sample, slot_rows_of
 from kigras_sumo.kinematics import ctra_step
 from kigras_sumo.model_worker import TokenInputs
 from kigras_sumo.sampling import SamplingConfig, sample
-from kigras_sumo.sumo.ahead import AheadModel, HereModel, moved_on
+from kigras_sumo.sumo.ahead import AheadModel, HereModel, next_world
 from kigras_sumo.sumo.guard_inputs import carriageway_fence, sumo_leaders
 from kigras_sumo.sumo.handback import hand_back, release_cause, retry_routes
 from kigras_sumo.sumo.handoff import conflict_ahead, handoff_distance, may_take_over
@@ -270,17 +272,10 @@ class KigrasController:
         for k, v in enumerate(vids):
             self.driven[v].action = u[k]
         self.counters.decisions += len(vids)
-        self.decider.ahead(vids, slots, act, lambda: TokenInputs(
-            self._next_world(world, rows, vids), rows, signals, on_route))
-
-    def _next_world(self, world, rows: np.ndarray, vids: list[str]):
-        """The world a decision instant from now: the driven vehicles ``vids`` (at ``rows``)
-        where their actions take them (CTRA), every other agent moved on at constant
-        velocity (:mod:`kigras_sumo.sumo.ahead`)."""
         cars = [self.driven[v] for v in vids]
-        end = ctra_step(np.stack([c.state for c in cars]), np.stack([c.action for c in cars]),
-                        DT_MODEL)
-        return moved_on(world, DT_MODEL).with_states(rows, end)
+        self.decider.ahead(vids, slots, act, lambda: TokenInputs(next_world(
+            world, rows, np.stack([c.state for c in cars]), np.stack([c.action for c in cars])),
+            rows, signals, on_route))
 
     def _first_look(self, ts, vids: list[str], rows: np.ndarray, world,
                     index: dict[str, int]):
