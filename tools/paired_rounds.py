@@ -1,6 +1,6 @@
 """Two ways of running a guarded decision round, paired in one simulation; prints JSON.
 
-    python tools/paired_rounds.py [--pair beside|chunk_order|against] [--rev REV]
+    python tools/paired_rounds.py [--pair beside|chunk_order|against|ahead] [--rev REV]
                                   [--grid 10] [--driven 500] [--window 30] [--warmup 400]
                                   [--sublane 0.8] [--out F]
 
@@ -24,6 +24,11 @@ ways, ``A`` and ``B``, of the pair asked for:
   (``tree``). Only for commits whose draws are this tree's (check on a capture first,
   ``tools/same_draws.py``) and whose scene tokens are within rounding of its: the
   simulation must be the same either way.
+- ``ahead``: the model in this process at the instant (``here``, the controller's
+  default) against a round ahead in its worker process (``ahead``, ``run --ahead``:
+  :mod:`kigras_sumo.sumo.ahead`). Each way keeps its own KV cache, which misses the
+  other's rounds and takeovers, and a job ahead is used a round later than it would be
+  — the driving differs a little from either way alone; the time of a round does not.
 
 So one simulation serves both; each round is timed twice — its decision alone, and the
 whole round until the next decision (SUMO's steps and the controller's per-step work
@@ -53,7 +58,7 @@ from kigras_sumo.model import Block, StepBatch, chunks_in_order  # noqa: E402
 from kigras_sumo.parallel import beside_map, thread_map  # noqa: E402
 
 PAIRS = {"beside": ("sequential", "beside"), "chunk_order": ("agents", "tokens"),
-         "against": ("rev", "tree")}
+         "against": ("rev", "tree"), "ahead": ("here", "ahead")}
 GUARD = {"first_look": controller.first_look, "guarded_sample": controller.guarded_sample}
 FUSION = {"chunks_in_order": chunks_in_order, "first_only": Block.first_only,
           "_packed": model_module._packed}
@@ -105,9 +110,11 @@ def _use(parts: dict) -> None:
 
 def choose(ctl, pair: str, mode: str, other: dict | None = None) -> None:
     """Set the controller up to run its next round the ``mode`` way of ``pair`` (``other``:
-    the ``against`` pair's functions of the other commit)."""
+    the ``against`` pair's functions of the other commit, the ``ahead`` pair's deciders)."""
     if pair == "beside":
         controller.beside_map = beside_map if mode == "beside" else _sequential
+    elif pair == "ahead":
+        ctl.decider = other[mode]
     elif pair == "against":
         _use(other if mode == "rev" else {**GUARD, **FUSION})
     elif mode == "agents":
@@ -143,6 +150,9 @@ def paired(sim, ctl, steps: int, pair: str = "beside", other: dict | None = None
             sim.simulationStep()
     finally:
         ctl._decide, controller.beside_map = decide, beside_map
+        if pair == "ahead":
+            ctl.decider = other["here"]
+            other["ahead"].close()
         _use({**GUARD, **FUSION})
         ctl.model.__dict__.pop("encode_chunks", None)
     return times
@@ -178,11 +188,16 @@ def main(argv: list[str] | None = None) -> int:
 
         other = _parts_of(package_at(args.rev))
     with guarded_city(args) as (sim, ctl):
+        if args.pair == "ahead":
+            from kigras_sumo.sumo.ahead import AheadModel
+
+            other = {"here": ctl.decider,
+                     "ahead": AheadModel(ctl.model, ctl.takeover.capacity, ctl.static)}
         times = paired(sim, ctl, round(args.window / sim.simulation.getDeltaT()), args.pair,
                        other)
         driven = len(ctl.driven)
     emit({"benchmark": "paired_rounds", "pair": args.pair, "machine": machine(),
-          **({"rev": args.rev} if other else {}),
+          **({"rev": args.rev} if args.pair == "against" else {}),
           "grid": args.grid, "driven_asked": args.driven, "driven_at_end": driven,
           "window_s": args.window, "threads": torch.get_num_threads(),
           **summarise(times)}, args.out)
