@@ -227,3 +227,16 @@ def test_the_guards_first_look_shared_with_the_worker_is_the_look_of_one_pass(mo
         assert ahead.failure is None and not ahead._early
     finally:
         ahead.close()
+
+
+def test_a_worker_that_cannot_start_leaves_the_decisions_to_this_process(monkeypatch):
+    import kigras_sumo.sumo.ahead as ahead_module
+
+    def no_process(*args, **kwargs):
+        raise OSError("no processes left")
+
+    monkeypatch.setattr(ahead_module, "ModelWorker", no_process)
+    ahead = AheadModel(tiny_model(), 8)
+    ts, prev, slots = random_tokens(2, 0), torch.tensor([1, 2]), torch.tensor([0, 1])
+    logits, _ = ahead.logits(["a", "b"], ts, prev, slots)
+    assert "did not start" in ahead.failure and logits.shape == (2, 3969)

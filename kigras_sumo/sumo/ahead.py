@@ -103,13 +103,17 @@ class AheadModel:
 
     def __init__(self, model, capacity: int, static: StaticMap | None = None) -> None:
         self.model, self.capacity = model, capacity
-        self.worker: ModelWorker | None = ModelWorker(model, capacity, static=static)
+        self.worker: ModelWorker | None = None
         self.here: HereModel | None = None
         self.failure: str | None = None
         self._resets: list[int] = []  # slots taken since the last job
         self._job: dict[tuple[str, int], int] = {}  # (vehicle, slot) → row of the job ahead
         self._in_flight = False  # a job ahead is submitted and not yet collected
         self._early: deque = deque()  # answers collected before they were wanted, in order
+        try:
+            self.worker = ModelWorker(model, capacity, static=static)
+        except (WorkerError, OSError) as e:  # no process to be had: decide here
+            self._fail(f"the model worker did not start: {e}")
 
     def reset(self, slot: int) -> None:
         """A new vehicle takes cache ``slot``: the job ahead's row for it is void."""
