@@ -77,11 +77,13 @@ class TokenInputs:
 
 
 class ModelWorker:
-    """A child process holding ``model`` (a KigrasModel, its weights copied once) and a
-    KV cache of ``capacity`` slots, running torch on ``threads`` threads. :meth:`submit`
-    hands it a job and returns at once; :meth:`collect` waits for the oldest job's
-    logits. Jobs run one after another, in order. :meth:`close` (or the parent's exit:
-    the child reads the end of its socket) ends it."""
+    """A child process holding ``model`` (a KigrasModel, its weights copied once), a KV
+    cache of ``capacity`` slots and ``static``, the network's map (for jobs of token
+    inputs), running torch on ``threads`` threads. :meth:`submit` (a decision step's
+    logits) and :meth:`submit_look` (the guard's first look) hand it a job and return
+    once it has the bytes; :meth:`collect` waits for the oldest job's answer. Jobs run one
+    after another, in order. :meth:`close` (or the parent's exit: the child reads the end
+    of its socket) ends it."""
 
     def __init__(self, model, capacity: int, threads: int = 1,
                  static: StaticMap | None = None) -> None:
