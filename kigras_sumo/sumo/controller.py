@@ -247,7 +247,8 @@ class KigrasController:
     def _decide(self, live, index: dict[str, int]) -> None:
         vids = list(self.driven)
         rows = np.array([index[v] for v in vids])
-        world = live.world.with_states(rows, np.stack([self.driven[v].state for v in vids]))
+        states = np.stack([self.driven[v].state for v in vids])  # (B, 4) now
+        world = live.world.with_states(rows, states)
         on_route = route_mask(self.sim, self.net, [(v, self.driven[v]) for v in vids],
                               self._lane_row, self.takeover.strategic_m)
         signals = read_signals(self.sim, self.net)
@@ -262,7 +263,7 @@ class KigrasController:
                     vids, ts, self.prev[slots], slots,
                     lambda: self._first_look(ts, vids, rows, world, index))
                 draw = guarded_sample(logits, view, self.guard, self.vocab, self.sampling,
-                                      self._gen, np.stack([self.driven[v].state for v in vids]),
+                                      self._gen, states,
                                       slot_rows_of(view, rows, len(world.valid)), leaders,
                                       fence, look)
                 self.counters.count_guard(draw)
@@ -272,10 +273,8 @@ class KigrasController:
         for k, v in enumerate(vids):
             self.driven[v].action = u[k]
         self.counters.decisions += len(vids)
-        cars = [self.driven[v] for v in vids]
-        self.decider.ahead(vids, slots, act, lambda: TokenInputs(next_world(
-            world, rows, np.stack([c.state for c in cars]), np.stack([c.action for c in cars])),
-            rows, signals, on_route))
+        self.decider.ahead(vids, slots, act, lambda: TokenInputs(
+            next_world(world, rows, states, u), rows, signals, on_route))
 
     def _first_look(self, ts, vids: list[str], rows: np.ndarray, world,
                     index: dict[str, int]):
