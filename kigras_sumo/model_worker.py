@@ -254,7 +254,7 @@ def _look(header, arrays) -> tuple[tuple, list[np.ndarray]]:
 
     _, cfg, n_leaders, n_fence = header
     k = len(_TOKEN_FIELDS)
-    view = TokenSet(**dict(zip(_TOKEN_FIELDS, arrays[:k], strict=True)))
+    view = _token_set(arrays[:k])
     rest = arrays[k:]
     leaders = None if n_leaders is None else tuple(rest[:n_leaders])
     fence = None if n_fence is None else tuple(rest[len(rest) - n_fence:])
@@ -266,10 +266,15 @@ def _look(header, arrays) -> tuple[tuple, list[np.ndarray]]:
              np.zeros(0) if curve is None else np.asarray(curve)])
 
 
+def _token_set(arrays: list[np.ndarray]) -> TokenSet:
+    """The TokenSet of its fields' arrays, in field order (as sent)."""
+    return TokenSet(**dict(zip(_TOKEN_FIELDS, arrays, strict=True)))
+
+
 def _tokens(header: tuple, arrays: list[np.ndarray], static: StaticMap | None) -> TokenSet:
     """A job's token sets: sent, or built from its :class:`TokenInputs`."""
     if header[0] == "tokens":
-        return TokenSet(**dict(zip(_TOKEN_FIELDS, arrays, strict=True)))
+        return _token_set(arrays)
     if static is None:
         raise ValueError("token inputs sent to a worker started without the static map")
     n = len(_WORLD_FIELDS)

@@ -29,6 +29,7 @@ import kigras_sumo.sumo.ahead as ahead
 import kigras_sumo.sumo.controller as controller
 from kigras_sumo.atomic import atomic_write
 from kigras_sumo.constants import DT_MODEL
+from kigras_sumo.sumo.ahead import moved_on
 from kigras_sumo.tokens import WorldState
 
 
@@ -44,8 +45,9 @@ def predicted(world: WorldState, ids: np.ndarray, rows: np.ndarray, before: dict
     stale = [i for i, v in enumerate(ids.tolist()) if not driven[i] and v in before]
     if stale:
         s = np.array([before[ids[i]] for i in stale])  # (n, 4)
-        step = DT_MODEL * s[:, 3] if how == "cv" else np.zeros(len(s))
-        xy[stale] = s[:, :2] + step[:, None] * np.stack([np.cos(s[:, 2]), np.sin(s[:, 2])], 1)
+        then = WorldState(s[:, :2], s[:, 2], s[:, 3], world.length[stale], world.width[stale],
+                          world.agent_type[stale], world.valid[stale])
+        xy[stale] = moved_on(then, DT_MODEL if how == "cv" else 0.0).xy
         yaw[stale], speed[stale] = s[:, 2], s[:, 3]
     err = np.hypot(*(xy[stale] - world.xy[stale]).T) if stale else np.zeros(0)
     return WorldState(xy, yaw, speed, world.length, world.width, world.agent_type,
