@@ -42,7 +42,7 @@ from kigras_sumo.sumo.handback import hand_back, release_cause, retry_routes
 from kigras_sumo.sumo.handoff import conflict_ahead, handoff_distance, may_take_over
 from kigras_sumo.sumo.listener import add_listener
 from kigras_sumo.sumo.shadow import follow_caps, hold_caps, reaching_sides
-from kigras_sumo.sumo.takeover import Counters, Driven, TakeoverConfig
+from kigras_sumo.sumo.takeover import Counters, Driven, Fleet, TakeoverConfig
 from kigras_sumo.sumo.world import read_agents, read_signals, route_mask
 from kigras_sumo.tokens import StaticMap, build_tokens
 
@@ -72,6 +72,7 @@ class KigrasController:
         self.prev = torch.full((takeover.capacity,), model.cfg.start_token, dtype=torch.long)
         self.free = list(range(takeover.capacity))[::-1]
         self.driven: dict[str, Driven] = {}
+        self.fleet = Fleet(takeover.capacity)  # their states and actions, by slot
         self.history: dict[str, list[np.ndarray]] = {}
         self.paused: dict[str, str] = {}  # handed to SUMO at a junction → route's last edge
         self._reroutes: dict[str, list] = {}  # released, route to restore: [route, tries]
@@ -200,7 +201,7 @@ class KigrasController:
                           math.remainder(b[2] - a[2], 2 * math.pi) / DT_MODEL])
         self.prev[slot] = int(self.vocab.encode(guess))
         w, i = live.world, index[vid]
-        self.driven[vid] = Driven.take(sim, vid, slot, state, float(w.length[i]),
+        self.driven[vid] = Driven.take(sim, vid, slot, self.fleet, state, float(w.length[i]),
                                        float(w.width[i]), self.takeover.speed_factor)
         self.paused.pop(vid, None)
         self.counters.takeovers += 1
@@ -239,21 +240,24 @@ class KigrasController:
     def _integrate(self, h: float) -> None:
         if h <= 1e-9 or not self.driven:
             return
-        cars = list(self.driven.values())
-        new = ctra_step(np.stack([c.state for c in cars]), np.stack([c.action for c in cars]), h)
-        for c, s in zip(cars, new, strict=True):
-            c.state = s
+        f, slots = self.fleet, self._slots()
+        f.states[slots] = ctra_step(f.states[slots], f.actions[slots], h)
+
+    def _slots(self) -> np.ndarray:
+        """(B,) the fleet rows of the driven vehicles, in their order."""
+        return np.fromiter((c.slot for c in self.driven.values()), np.int64, len(self.driven))
 
     def _decide(self, live, index: dict[str, int]) -> None:
         vids = list(self.driven)
         rows = np.array([index[v] for v in vids])
-        states = np.stack([self.driven[v].state for v in vids])  # (B, 4) now
+        fleet_rows = self._slots()
+        states = self.fleet.states[fleet_rows]  # (B, 4) now (a copy)
         world = live.world.with_states(rows, states)
         on_route = route_mask(self.sim, self.net, [(v, self.driven[v]) for v in vids],
                               self._lane_row, self.takeover.strategic_m)
         signals = read_signals(self.sim, self.net)
         ts = build_tokens(world, rows, self.static, signals, on_route)
-        slots = torch.tensor([self.driven[v].slot for v in vids])
+        slots = torch.from_numpy(fleet_rows)
         with torch.inference_mode():
             if self.guard is None:
                 logits, _ = self.decider.logits(vids, ts, self.prev[slots], slots)
@@ -270,8 +274,7 @@ class KigrasController:
                 act = draw.actions
         self.prev[slots] = act
         u = self.vocab.decode(act.numpy())
-        for k, v in enumerate(vids):
-            self.driven[v].action = u[k]
+        self.fleet.actions[fleet_rows] = u
         self.counters.decisions += len(vids)
         self.decider.ahead(vids, slots, act, lambda: TokenInputs(
             next_world(world, rows, states, u), rows, signals, on_route))
@@ -297,11 +300,11 @@ class KigrasController:
     def _move(self) -> None:
         if not self.driven:
             return
-        cars = list(self.driven.items())
-        state = np.stack([c.state for _, c in cars])
-        front = centre_to_front(state[:, :2], state[:, 2], np.array([c.length for _, c in cars]))
+        slots = self._slots()
+        state = self.fleet.states[slots]
+        front = centre_to_front(state[:, :2], state[:, 2], self.fleet.lengths[slots])
         angle = yaw_to_sumo_angle(state[:, 2])
-        for (vid, _), (x, y), a in zip(cars, front.tolist(), angle.tolist(), strict=True):
+        for vid, (x, y), a in zip(list(self.driven), front.tolist(), angle.tolist(), strict=True):
             try:
                 self.sim.vehicle.moveToXY(vid, "", -1, x, y, a, keepRoute=2,
                                           matchThreshold=MATCH_RADIUS_M)

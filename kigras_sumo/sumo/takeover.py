@@ -50,13 +50,25 @@ class TakeoverConfig:
             raise ValueError(f"TakeoverConfig: junctions must be one of {JUNCTION_MODES}")
 
 
-@dataclass
+class Fleet:
+    """The CTRA states (capacity, 4: x, y, yaw, v — box centre, m, rad, m/s), pending
+    actions (capacity, 2: a, ω) and box lengths (capacity,) of the driven vehicles, one
+    row per KV-cache slot: a step integrates and moves them all without gathering them
+    from each vehicle."""
+
+    def __init__(self, capacity: int) -> None:
+        self.states = np.zeros((capacity, 4))
+        self.actions = np.zeros((capacity, 2))
+        self.lengths = np.zeros(capacity)
+
+
+@dataclass(eq=False)
 class Driven:
-    """A driven vehicle: its cache slot, CTRA state, pending action, what to restore."""
+    """A driven vehicle: its cache slot (its row of the ``fleet``: ``state`` and
+    ``action`` read and write it), what to restore."""
 
     slot: int
-    state: np.ndarray
-    action: np.ndarray
+    fleet: Fleet
     route: tuple[str, ...]  # the demand's route: moveToXY may replace SUMO's copy
     route_index: int
     length: float
@@ -66,16 +78,36 @@ class Driven:
     speed_factor: float
     lanes: tuple | None = None  # (route index, lane rows of the rest of the route)
 
+    @property
+    def state(self) -> np.ndarray:
+        """(4,) x, y, yaw, v now (a view of the fleet's row: writes go to it)."""
+        return self.fleet.states[self.slot]
+
+    @state.setter
+    def state(self, value) -> None:
+        self.fleet.states[self.slot] = value
+
+    @property
+    def action(self) -> np.ndarray:
+        """(2,) the action held until the next decision (a, ω; a view of the fleet's row)."""
+        return self.fleet.actions[self.slot]
+
+    @action.setter
+    def action(self, value) -> None:
+        self.fleet.actions[self.slot] = value
+
     @classmethod
-    def take(cls, sim, vid: str, slot: int, state: np.ndarray, length: float, width: float,
-             speed_factor: float) -> Driven:
+    def take(cls, sim, vid: str, slot: int, fleet: Fleet, state: np.ndarray, length: float,
+             width: float, speed_factor: float) -> Driven:
         """Take ``vid`` over in SUMO (speed mode 0, lane-change mode 0, its speed factor
-        set to ``speed_factor``) into cache ``slot`` at CTRA ``state`` (x, y, yaw, speed),
-        its box ``length`` × ``width`` m; what a release restores is read first."""
-        car = cls(slot, state, np.zeros(2), tuple(sim.vehicle.getRoute(vid)),
+        set to ``speed_factor``) into cache ``slot`` (its row of ``fleet``) at CTRA
+        ``state`` (x, y, yaw, speed), its box ``length`` × ``width`` m, no action yet;
+        what a release restores is read first."""
+        car = cls(slot, fleet, tuple(sim.vehicle.getRoute(vid)),
                   max(sim.vehicle.getRouteIndex(vid), 0), length, width,
                   sim.vehicle.getSpeedMode(vid), sim.vehicle.getLaneChangeMode(vid),
                   sim.vehicle.getSpeedFactor(vid))
+        fleet.states[slot], fleet.actions[slot], fleet.lengths[slot] = state, 0.0, length
         sim.vehicle.setSpeedMode(vid, 0)
         sim.vehicle.setLaneChangeMode(vid, 0)
         sim.vehicle.setSpeedFactor(vid, speed_factor)
