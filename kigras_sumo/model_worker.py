@@ -112,22 +112,29 @@ class ModelWorker:
         if isinstance(ts, TokenSet):
             header, arrays = ("tokens",), [getattr(ts, f) for f in _TOKEN_FIELDS]
         else:
-            route = None if ts.on_route is None else ts.on_route.shape
-            header = ("inputs", route)
-            arrays = [*(getattr(ts.world, f) for f in _WORLD_FIELDS), ts.rows, ts.signals,
-                      np.packbits(ts.on_route) if route else np.zeros(0, np.uint8)]
+            header, arrays = _inputs_message("inputs", ts)
         self._send(header, head + arrays)
 
-    def submit_look(self, view: TokenSet, cfg, leaders: tuple[np.ndarray, ...] | None,
+    def submit_view(self, inputs: TokenInputs, far_m: float = 0.0) -> None:
+        """A job: the guard's view of the targets of ``inputs`` — their tokens with the
+        boxes up to ``far_m`` m farther ahead (:func:`~kigras_sumo.far_view.with_far`; 0:
+        none) —, answered and kept by the child for the looks that name its rows."""
+        header, arrays = _inputs_message("view", inputs)
+        self._send((*header, far_m), arrays)
+
+    def submit_look(self, view: TokenSet | slice, cfg, leaders: tuple[np.ndarray, ...] | None,
                     fence: tuple[np.ndarray, ...] | None) -> None:
         """A job: the guard's first look (:func:`~kigras_sumo.joint_guard.first_look` with
-        ``cfg``, a GuardConfig) at the targets of ``view`` with their ``leaders`` and
-        ``fence`` (None: none) — numpy on small arrays, which holds the GIL: two processes
-        share it where two threads cannot."""
+        ``cfg``, a GuardConfig) at the targets of ``view`` — or of those rows of the view
+        the child built last (:meth:`submit_view`) — with their ``leaders`` and ``fence``
+        (None: none) — numpy on small arrays, which holds the GIL: two processes share it
+        where two threads cannot."""
         parts = [() if x is None else tuple(x) for x in (leaders, fence)]
+        kept = (view.start, view.stop) if isinstance(view, slice) else None
         header = ("look", cfg, *(None if x is None else len(p) for x, p in
-                                 zip((leaders, fence), parts, strict=True)))
-        self._send(header, [getattr(view, f) for f in _TOKEN_FIELDS] + [*parts[0], *parts[1]])
+                                 zip((leaders, fence), parts, strict=True)), kept)
+        tokens = [] if kept else [getattr(view, f) for f in _TOKEN_FIELDS]
+        self._send(header, tokens + [*parts[0], *parts[1]])
 
     def _send(self, header, arrays: list[np.ndarray]) -> None:
         try:
@@ -152,6 +159,8 @@ class ModelWorker:
             raise WorkerError(f"the model worker failed a job: {status[0]}")
         if status[1] == "logits":
             return torch.from_numpy(arrays[0])
+        if status[1] == "view":
+            return _token_set(arrays)
         from kigras_sumo.guard import OwnRules
         from kigras_sumo.joint_guard import FirstLook
 
@@ -196,7 +205,7 @@ def _serve(conn) -> None:
     model.load_state_dict({k: torch.from_numpy(w) for k, w in zip(names, weights, strict=True)})
     model.eval()
     cache = TemporalCache(model, capacity)
-    static = conn.recv()
+    static, kept = conn.recv(), {}  # kept: the last view built (for the looks after it)
     answers: queue.Queue = queue.Queue()
     sender = threading.Thread(target=_send_answers, args=(conn, answers), daemon=True)
     sender.start()
@@ -207,7 +216,7 @@ def _serve(conn) -> None:
             break
         if msg is None:
             break
-        answers.put(_answer(conn, msg, model, cache, static))
+        answers.put(_answer(conn, msg, model, cache, static, kept))
     answers.put(None)
     sender.join()
 
@@ -221,13 +230,17 @@ def _send_answers(conn, answers: queue.Queue) -> None:
             return
 
 
-def _answer(conn, msg, model, cache, static) -> tuple[tuple, list[np.ndarray]]:
+def _answer(conn, msg, model, cache, static, kept: dict) -> tuple[tuple, list[np.ndarray]]:
     """One job (its header ``msg`` already read): (("ok", kind, …), arrays), or the
     error."""
     header, arrays = recv_arrays(conn, msg)
     try:
         if header[0] == "look":
-            return _look(header, arrays)
+            return _look(header, arrays, kept.get("view"))
+        if header[0] == "view":
+            kept.pop("view", None)  # (a failed view leaves none for the looks that follow)
+            kept["view"] = _view(header, arrays, static)
+            return ("ok", "view"), [getattr(kept["view"], f) for f in _TOKEN_FIELDS]
         return ("ok", "logits"), [_logits(header, arrays, model, cache, static)]
     except Exception as e:  # noqa: BLE001 - a failed job is answered, the worker lives on
         return (f"{type(e).__name__}: {e}",), []
@@ -247,14 +260,26 @@ def _logits(header, arrays, model, cache, static) -> np.ndarray:
     return logits.float().numpy()
 
 
-def _look(header, arrays) -> tuple[tuple, list[np.ndarray]]:
-    """The guard's first look of a :meth:`ModelWorker.submit_look` job."""
+def _view(header, arrays, static: StaticMap | None) -> TokenSet:
+    """The guard's view of a :meth:`ModelWorker.submit_view` job."""
+    from kigras_sumo.far_view import with_far
+
+    ts = _tokens(header[:2], arrays, static)
+    far_m, n = header[2], len(_WORLD_FIELDS)
+    return with_far(ts, WorldState(*arrays[:n]), arrays[n], radius_m=far_m) if far_m else ts
+
+
+def _look(header, arrays, kept: TokenSet | None) -> tuple[tuple, list[np.ndarray]]:
+    """The guard's first look of a :meth:`ModelWorker.submit_look` job (``kept``: the
+    last view built, for a job naming its rows)."""
     from kigras_sumo.actions import ActionVocab
     from kigras_sumo.joint_guard import first_look
 
-    _, cfg, n_leaders, n_fence = header
-    k = len(_TOKEN_FIELDS)
-    view = _token_set(arrays[:k])
+    _, cfg, n_leaders, n_fence, rows = header
+    if rows is not None and kept is None:
+        raise ValueError("a look at the rows of a view the worker has not built")
+    k = 0 if rows is not None else len(_TOKEN_FIELDS)
+    view = kept.rows(slice(*rows)) if rows is not None else _token_set(arrays[:k])
     rest = arrays[k:]
     leaders = None if n_leaders is None else tuple(rest[:n_leaders])
     fence = None if n_fence is None else tuple(rest[len(rest) - n_fence:])
@@ -264,6 +289,15 @@ def _look(header, arrays) -> tuple[tuple, list[np.ndarray]]:
     return (("ok", "look", hard is None, curve is None),
             [look.unsafe.numpy(), np.zeros(0, bool) if hard is None else hard.numpy(),
              np.zeros(0) if curve is None else np.asarray(curve)])
+
+
+def _inputs_message(kind: str, inputs: TokenInputs) -> tuple[tuple, list[np.ndarray]]:
+    """The header and arrays of a job of ``inputs``: the world's fields, the rows, the
+    signals and the route lanes packed to bits."""
+    route = None if inputs.on_route is None else inputs.on_route.shape
+    return (kind, route), [*(getattr(inputs.world, f) for f in _WORLD_FIELDS), inputs.rows,
+                           inputs.signals,
+                           np.packbits(inputs.on_route) if route else np.zeros(0, np.uint8)]
 
 
 def _token_set(arrays: list[np.ndarray]) -> TokenSet:
@@ -284,6 +318,7 @@ def _tokens(header: tuple, arrays: list[np.ndarray], static: StaticMap | None) -
     on_route = (np.unpackbits(packed, count=int(np.prod(route))).reshape(route).astype(bool)
                 if route else None)
     return build_tokens(world, rows, static, signals, on_route)
+
 
 if __name__ == "__main__":
     _serve(Connection(int(sys.argv[1])))

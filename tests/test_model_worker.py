@@ -150,7 +150,7 @@ def test_a_round_ahead_gives_the_logits_of_the_instant_where_the_prediction_was_
     here, ahead = HereModel(tiny_model(), 8), AheadModel(tiny_model(), 8)
     t0, t1, t2 = random_tokens(2, 0), random_tokens(3, 1), random_tokens(3, 2)
     p0, p1, p2 = torch.tensor([1, 2]), torch.tensor([3, 4, 5]), torch.tensor([6, 7, 8])
-    beside = lambda: "beside"  # noqa: E731
+    beside = lambda view: "beside"  # noqa: E731
     try:
         for d in (here, ahead):
             d.reset(0), d.reset(1)
@@ -225,6 +225,81 @@ def test_the_guards_first_look_shared_with_the_worker_is_the_look_of_one_pass(mo
             assert torch.equal(got.own.hard, want.own.hard)
             np.testing.assert_array_equal(got.own.curve, want.own.curve)
         assert ahead.failure is None and not ahead._early
+    finally:
+        ahead.close()
+
+
+def _grid_inputs(seed: int, n: int = 6):
+    """Token inputs of ``n`` targets on the token tests' grid map, and the static map."""
+    from test_tokens import _grid_map, _world
+
+    from kigras_sumo.model_worker import TokenInputs
+    from kigras_sumo.tokens import StaticMap
+
+    rng = np.random.default_rng(seed)
+    world, static = _world(rng), StaticMap.build(_grid_map())
+    rows = np.nonzero(world.valid)[0][:n]
+    signals = rng.integers(0, 5, static.num_lanes).astype(np.int8)
+    return TokenInputs(world, rows, signals, rng.random((n, static.num_lanes)) > 0.5), static
+
+
+def _same_tokens(a: TokenSet, b: TokenSet) -> bool:
+    from dataclasses import fields
+
+    return all(np.array_equal(getattr(a, f.name), getattr(b, f.name)) for f in fields(TokenSet))
+
+
+def test_the_guards_view_built_in_the_worker_is_the_view_built_here_and_its_rows_kept():
+    from kigras_sumo.actions import ActionVocab
+    from kigras_sumo.guard import GuardConfig
+    from kigras_sumo.joint_guard import first_look
+
+    inputs, static = _grid_inputs(6)
+    here = HereModel(tiny_model(), 8, static, view_m=60.0)
+    want = here.view_of(inputs, here.tokens(inputs))
+    assert want.agent_mask.shape[1] > here.tokens(inputs).agent_mask.shape[1]  # far boxes
+    worker = ModelWorker(tiny_model(), capacity=8, static=static)
+    try:
+        worker.submit_view(inputs, 60.0)
+        got = worker.collect()
+        assert _same_tokens(got, want)
+        cfg, rows = GuardConfig(), slice(2, None)
+        worker.submit_look(rows, cfg, None, None)  # the rows of the view it keeps …
+        worker.submit_look(got.rows(rows), cfg, None, None)  # … and the same rows sent
+        a, b = worker.collect(), worker.collect()
+        assert torch.equal(a.unsafe, b.unsafe)
+        assert torch.equal(a.unsafe, first_look(want.rows(rows), cfg, ActionVocab()).unsafe)
+    finally:
+        worker.close()
+
+
+def test_a_round_ahead_of_token_inputs_decides_as_here_and_survives_a_failing_look():
+    """Inputs, not tokens: the newcomers' tokens and the guard's view are built in the
+    worker; a guard that fails in one decision leaves none of its answers for the next."""
+    inputs, static = _grid_inputs(7)
+    vids, slots, prev = list("abcdef"), torch.arange(6), torch.arange(6) + 3
+    here = HereModel(tiny_model(), 8, static, view_m=60.0)
+    ahead = AheadModel(tiny_model(), 8, static, view_m=60.0)
+
+    def failing(view_of):
+        view_of()
+        raise RuntimeError("a guard's bug")
+
+    try:
+        for d in (here, ahead):
+            for k in range(6):
+                d.reset(k)
+        want, seen = here.logits(vids, inputs, prev, slots, lambda view_of: view_of())
+        with pytest.raises(RuntimeError, match="bug"):
+            ahead.logits(vids, inputs, prev, slots, failing)
+        assert not ahead._early and not ahead._kinds and ahead.failure is None
+        ahead.close()
+        ahead = AheadModel(tiny_model(), 8, static, view_m=60.0)
+        for k in range(6):
+            ahead.reset(k)
+        got, view = ahead.logits(vids, inputs, prev, slots, lambda view_of: view_of())
+        assert view is ahead._kept and _same_tokens(view, seen)
+        torch.testing.assert_close(got, want, rtol=0, atol=1e-5)
     finally:
         ahead.close()
 

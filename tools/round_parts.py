@@ -20,8 +20,9 @@ time it from inside, as here.
 
 ``--ahead``: the model a round ahead in its worker process (``run --ahead``); the parts
 then include the worker's ``submit`` and the wait for its answer (``worker_wait``), and
-the next instant's predicted world (``next_world``; its tokens are among
-``build_tokens``).
+the next instant's predicted world (``next_world``); the tokens and the guard's view
+are built in the worker then (``build_tokens`` and ``with_far`` count only the
+fallback's).
 
 ``--capture F`` also saves the arguments of one guarded draw (``guarded_sample``: the
 token set, the logits, leaders, fence, the first look …; round ``--capture-round``) with
@@ -47,11 +48,13 @@ import kigras_sumo.sumo.ahead as ahead  # noqa: E402
 import kigras_sumo.sumo.controller as controller  # noqa: E402
 from kigras_sumo.constants import DT_MODEL  # noqa: E402
 
-MODULE_PARTS = ((controller, ("read_agents", "route_mask", "read_signals", "build_tokens",
-                              "with_far", "sumo_leaders", "carriageway_fence", "first_look",
-                              "guarded_sample", "next_world")),
-                (ahead, ("token_batch", "beside_map")))  # functions these modules call, by name
-WORKER_PARTS = {"submit": "worker_submit", "collect": "worker_wait"}  # ahead: its worker's
+MODULE_PARTS = ((controller, ("read_agents", "route_mask", "read_signals", "sumo_leaders",
+                              "carriageway_fence", "first_look", "guarded_sample",
+                              "next_world")),
+                (ahead, ("build_tokens", "with_far", "token_batch", "beside_map"))
+                )  # functions these modules call, by name
+WORKER_PARTS = {"submit": "worker_submit", "submit_view": "worker_submit",
+                "submit_look": "worker_submit", "collect": "worker_wait"}  # ahead: its worker's
 CONTROLLER_PARTS = {"_decide": "decide", "_first_look": "first_look_with_its_inputs",
                     "_release_checks": "release_checks", "_paused_checks": "paused_checks",
                     "_select_new": "select_new", "_move": "move", "_integrate": "integrate",

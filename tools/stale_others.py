@@ -11,7 +11,7 @@ states are known: CTRA of their own actions). The guard reads the world as it is
 would in such a design. A vehicle not seen at the previous instant is where it is. Writes
 the run's ``summary.json`` with ``stale_others`` added: the predicted positions' error
 (m) against the true ones, over every predicted agent of every round, and the counts.
-Nothing of the package changes: the controller's ``build_tokens`` and the model's
+Nothing of the package changes: the in-process model's ``build_tokens`` and
 ``token_batch`` (``sumo/ahead.py``) are wrapped in this process only. ``run --ahead``
 is this design built; this tool measured it first.
 """
@@ -63,11 +63,11 @@ class StaleTokens:
         self.how, self.before, self.ids = how, {}, None
         self.pending: tuple = (None, None)
         self.errors: list[np.ndarray] = []
-        self._read, self._build = controller.read_agents, controller.build_tokens
+        self._read, self._build = controller.read_agents, ahead.build_tokens
         self._batch = ahead.token_batch
 
     def install(self) -> None:
-        controller.read_agents, controller.build_tokens = self.read, self.build
+        controller.read_agents, ahead.build_tokens = self.read, self.build
         ahead.token_batch = self.batch
 
     def read(self, *args, **kwargs):

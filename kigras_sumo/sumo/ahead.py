@@ -26,6 +26,7 @@ import numpy as np
 import torch
 
 from kigras_sumo.constants import DT_MODEL
+from kigras_sumo.far_view import with_far
 from kigras_sumo.guard import OwnRules, take_rows
 from kigras_sumo.joint_guard import FirstLook
 from kigras_sumo.kinematics import ctra_step
@@ -33,7 +34,7 @@ from kigras_sumo.kvcache import TemporalCache
 from kigras_sumo.model_worker import ModelWorker, TokenInputs, WorkerError
 from kigras_sumo.parallel import beside_map
 from kigras_sumo.rollout import token_batch
-from kigras_sumo.tokens import StaticMap, TokenSet, WorldState
+from kigras_sumo.tokens import StaticMap, TokenSet, WorldState, build_tokens
 
 LOOK_SHARE = 0.45  # of the guard's first look in the worker (it unpacks and packs too) …
 LOOK_SPLIT_ROWS = 64  # … from this many targets on
@@ -56,30 +57,53 @@ def next_world(world: WorldState, rows: np.ndarray, states: np.ndarray, actions:
 
 
 class HereModel:
-    """The model and its KV cache (``capacity`` slots) in this process (``static``, the
-    network's map, is not needed here)."""
+    """The model and its KV cache (``capacity`` slots) in this process; ``static``, the
+    network's map, builds the tokens of :class:`TokenInputs`, and the guard's view of
+    them has the boxes up to ``view_m`` m farther ahead (``with_far``; 0: the model's
+    tokens)."""
 
-    def __init__(self, model, capacity: int, static: StaticMap | None = None) -> None:
+    def __init__(self, model, capacity: int, static: StaticMap | None = None,
+                 view_m: float = 0.0) -> None:
         with torch.inference_mode(False):  # (made in a decision too: a worker failed)
             self.model, self.cache = model, TemporalCache(model, capacity)
+        self.static, self.view_m = static, view_m
         self.failure: str | None = None  # (AheadModel's: why it decides here)
 
     def reset(self, slot: int) -> None:
         """A new vehicle takes cache ``slot``."""
         self.cache.reset(torch.tensor([slot]))
 
-    def logits(self, vids: list[str], ts: TokenSet, prev: torch.Tensor, slots: torch.Tensor,
-               beside: Callable[[], Any] | None = None) -> tuple[torch.Tensor, Any]:
-        """(B, A) logits of the decision now of the targets ``vids`` (their tokens ``ts``,
-        previous actions ``prev`` (B,), cache ``slots`` (B,)), and ``beside()`` — run beside
-        the fusion (:func:`~kigras_sumo.parallel.beside_map`); None: not run."""
+    def logits(self, vids: list[str], inputs: TokenInputs | TokenSet, prev: torch.Tensor,
+               slots: torch.Tensor, beside: Callable[[Callable[[], TokenSet]], Any] | None = None
+               ) -> tuple[torch.Tensor, Any]:
+        """(B, A) logits of the decision now of the targets ``vids`` (what their tokens
+        are built from, or the tokens; previous actions ``prev`` (B,), cache ``slots``
+        (B,)), and ``beside(view)`` — run beside the fusion
+        (:func:`~kigras_sumo.parallel.beside_map`; ``view()``: the guard's view of the
+        targets, :meth:`view_of`); None: not run."""
+        ts = self.tokens(inputs)
         batch = token_batch(ts, prev)
         with torch.inference_mode():
             if beside is None:
                 return self.cache.step(self.model, self.model.encode(batch)[:, 0], slots), None
             chunks, join = self.model.encode_chunks(batch, torch.get_num_threads())
-            parts, extra = beside_map(self.model.fuse, chunks, beside)
+            parts, extra = beside_map(self.model.fuse, chunks,
+                                      lambda: beside(lambda: self.view_of(inputs, ts)))
             return self.cache.step(self.model, join(parts)[:, 0], slots), extra
+
+    def tokens(self, inputs: TokenInputs | TokenSet) -> TokenSet:
+        """The model's tokens of ``inputs`` (built: :func:`~kigras_sumo.tokens.build_tokens`)."""
+        if isinstance(inputs, TokenSet):
+            return inputs
+        return build_tokens(inputs.world, inputs.rows, self.static, inputs.signals,
+                            inputs.on_route)
+
+    def view_of(self, inputs: TokenInputs | TokenSet, ts: TokenSet) -> TokenSet:
+        """The guard's view: the tokens ``ts`` of ``inputs`` with the boxes up to ``view_m``
+        farther ahead (tokens given as such: those)."""
+        if isinstance(inputs, TokenSet) or not self.view_m:
+            return ts
+        return with_far(ts, inputs.world, inputs.rows, radius_m=self.view_m)
 
     def ahead(self, vids: list[str], slots: torch.Tensor, act: torch.Tensor,
               next_inputs: Callable[[], TokenInputs]) -> None:
@@ -97,19 +121,24 @@ class HereModel:
 
 class AheadModel:
     """The model a round ahead in a :class:`ModelWorker` (which keeps the KV cache and
-    builds the tokens of the next instant from their inputs and ``static``, the network's
-    map). Where the worker fails, it is closed and every decision from then on is made
-    here by a :class:`HereModel` with an empty cache (``failure`` says why)."""
+    builds tokens — those of the next instant, and at the instant the guard's view, up to
+    ``view_m`` m farther ahead — from their inputs and ``static``, the network's map).
+    Where the worker fails, it is closed and every decision from then on is made here by
+    a :class:`HereModel` with an empty cache (``failure`` says why)."""
 
-    def __init__(self, model, capacity: int, static: StaticMap | None = None) -> None:
-        self.model, self.capacity = model, capacity
+    def __init__(self, model, capacity: int, static: StaticMap | None = None,
+                 view_m: float = 0.0) -> None:
+        self.model, self.capacity, self.static, self.view_m = model, capacity, static, view_m
         self.worker: ModelWorker | None = None
         self.here: HereModel | None = None
         self.failure: str | None = None
         self._resets: list[int] = []  # slots taken since the last job
         self._job: dict[tuple[str, int], int] = {}  # (vehicle, slot) → row of the job ahead
-        self._in_flight = False  # a job ahead is submitted and not yet collected
-        self._early: deque = deque()  # answers collected before they were wanted, in order
+        self._jobs: deque = deque()  # the numbers of the jobs not yet collected, in order
+        self._kinds: dict[int, str] = {}  # … and of those collected, not yet wanted: kind
+        self._early: dict[int, Any] = {}  # answers collected before they were wanted
+        self._sent = 0  # jobs submitted so far (a job's number: its place in the order)
+        self._kept: TokenSet | None = None  # the view the worker built and keeps
         try:
             self.worker = ModelWorker(model, capacity, static=static)
         except (WorkerError, OSError) as e:  # no process to be had: decide here
@@ -122,33 +151,47 @@ class AheadModel:
         self._resets.append(slot)
         self._job = {key: row for key, row in self._job.items() if key[1] != slot}
 
-    def logits(self, vids: list[str], ts: TokenSet, prev: torch.Tensor, slots: torch.Tensor,
-               beside: Callable[[], Any] | None = None) -> tuple[torch.Tensor, Any]:
+    def logits(self, vids: list[str], inputs: TokenInputs | TokenSet, prev: torch.Tensor,
+               slots: torch.Tensor, beside: Callable[[Callable[[], TokenSet]], Any] | None = None
+               ) -> tuple[torch.Tensor, Any]:
         """As :meth:`HereModel.logits`: those of the job ahead where it holds the vehicle
-        (in the same slot), a job now for the others (run while ``beside()`` runs here)."""
+        (in the same slot), a job now for the others; ``beside(view)`` runs here meanwhile,
+        ``view()`` the guard's view, built in the worker from ``inputs``."""
         if self.here is None:
             try:
-                return self._from_worker(vids, ts, prev, slots, beside)
+                return self._from_worker(vids, inputs, prev, slots, beside)
             except WorkerError as e:
                 self._fail(str(e))
-        return self.here.logits(vids, ts, prev, slots, beside)
+        return self.here.logits(vids, inputs, prev, slots, beside)
 
-    def _from_worker(self, vids, ts, prev, slots, beside) -> tuple[torch.Tensor, Any]:
-        keys = list(zip(vids, slots.tolist(), strict=True))
-        ready = [k for k, key in enumerate(keys) if key in self._job]
-        new = np.array([k for k, key in enumerate(keys) if key not in self._job], int)
-        in_flight, self._in_flight = self._in_flight, False
-        if len(new):
-            self._submit(ts.rows(new), prev[new], slots[new])
-        extra = beside() if beside is not None else None
-        out = torch.empty(len(vids), self.model.cfg.num_actions)
-        if in_flight:  # the worker answers in order: the job ahead first
-            got = self._collect()
-            out[ready] = got[[self._job[keys[k]] for k in ready]]
-        if len(new):
-            out[new] = self._collect()
-        self._job = {}
-        return out, extra
+    def _from_worker(self, vids, inputs, prev, slots, beside) -> tuple[torch.Tensor, Any]:
+        ahead = self._find("ahead")  # the job for this instant, submitted a round ago
+        rows_ahead, self._job = (self._job if ahead is not None else {}), {}
+        try:
+            keys = list(zip(vids, slots.tolist(), strict=True))
+            ready = [k for k, key in enumerate(keys) if key in rows_ahead]
+            new = np.array([k for k, key in enumerate(keys) if key not in rows_ahead], int)
+            view = self._submit_view(inputs) if beside is not None else None
+            mine = (self._submit(_subset(inputs, new), prev[new], slots[new]) if len(new)
+                    else None)
+            extra = beside(lambda: self._answer(view)) if beside is not None else None
+            out = torch.empty(len(vids), self.model.cfg.num_actions)
+            if ahead is not None:
+                got = self._answer(ahead)
+                out[ready] = got[[rows_ahead[keys[k]] for k in ready]]
+            if mine is not None:
+                out[new] = self._answer(mine)
+            return out, extra
+        finally:  # every answer of this instant taken (a failure in beside: dropped)
+            self._settle()
+
+    def _submit_view(self, inputs: TokenInputs | TokenSet) -> int | TokenSet:
+        """The guard's view of ``inputs``, built in the worker (which keeps it for the
+        look it shares); tokens given as such are the view."""
+        if isinstance(inputs, TokenSet):
+            return inputs
+        self.worker.submit_view(inputs, self.view_m)
+        return self._sent_job("view")
 
     def first_look(self, look: Callable, view: TokenSet, cfg, vocab, leaders, fence):
         """As :meth:`HereModel.first_look`, the last LOOK_SHARE of the rows in the worker
@@ -158,16 +201,40 @@ class AheadModel:
             return look(view, cfg, vocab, leaders, fence)
         k = n - round(LOOK_SHARE * n)
         theirs = slice(k, None)
-        self.worker.submit_look(view.rows(theirs), cfg, take_rows(leaders, theirs),
-                                take_rows(fence, theirs))
+        self.worker.submit_look(theirs if view is self._kept else view.rows(theirs), cfg,
+                                take_rows(leaders, theirs), take_rows(fence, theirs))
+        job = self._sent_job("look")
         mine = look(view.rows(slice(k)), cfg, vocab, take_rows(leaders, slice(k)),
                     take_rows(fence, slice(k)))
-        while self.worker.pending > 1:  # the answers before the look's
-            self._early.append(self.worker.collect())
-        return joined_looks(mine, self.worker.collect())
+        return joined_looks(mine, self._answer(job))
 
-    def _collect(self):
-        return self._early.popleft() if self._early else self.worker.collect()
+    def _sent_job(self, kind: str) -> int:
+        job, self._sent = self._sent, self._sent + 1
+        self._jobs.append(job)
+        self._kinds[job] = kind
+        return job
+
+    def _find(self, kind: str) -> int | None:
+        """The number of the job of ``kind`` not yet wanted (None: there is none)."""
+        return next((job for job, k in self._kinds.items() if k == kind), None)
+
+    def _answer(self, job: int | TokenSet):
+        """The worker's answer to ``job`` (the answers before it kept for their turn)."""
+        if isinstance(job, TokenSet):
+            return job
+        while job not in self._early:
+            got = self._jobs.popleft()
+            self._early[got] = self.worker.collect()
+            if self._kinds[got] == "view":
+                self._kept = self._early[got]
+        del self._kinds[job]
+        return self._early.pop(job)
+
+    def _settle(self) -> None:
+        """Take and drop the answers of every job but the one ahead (none, after a
+        decision that went well)."""
+        for job in [j for j, kind in self._kinds.items() if kind != "ahead"]:
+            self._answer(job)
 
     def ahead(self, vids: list[str], slots: torch.Tensor, act: torch.Tensor,
               next_inputs: Callable[[], TokenInputs | TokenSet]) -> None:
@@ -177,27 +244,39 @@ class AheadModel:
         if self.here is not None:
             return
         try:
-            self._submit(next_inputs(), act, slots)
+            self._submit(next_inputs(), act, slots, "ahead")
         except WorkerError as e:
             return self._fail(str(e))
         self._job = {key: row for row, key in enumerate(zip(vids, slots.tolist(), strict=True))}
-        self._in_flight = True
 
-    def _submit(self, ts: TokenSet | TokenInputs, prev: torch.Tensor, slots: torch.Tensor) -> None:
+    def _submit(self, ts: TokenSet | TokenInputs, prev: torch.Tensor, slots: torch.Tensor,
+                kind: str = "now") -> int:
         self.worker.submit(ts, prev.numpy(), slots.numpy(), np.array(self._resets, np.int64))
         self._resets = []
+        return self._sent_job(kind)
 
     def _fail(self, why: str) -> None:
         self.failure = why
         self.close()
-        self.here = HereModel(self.model, self.capacity)
+        self.here = HereModel(self.model, self.capacity, self.static, self.view_m)
 
     def close(self) -> None:
         """End the worker."""
         self._early.clear()
+        self._jobs.clear()
+        self._kinds.clear()
+        self._kept = None
         if self.worker is not None:
             self.worker.close()
             self.worker = None
+
+
+def _subset(inputs: TokenInputs | TokenSet, idx: np.ndarray) -> TokenInputs | TokenSet:
+    """``inputs`` of the targets ``idx`` only."""
+    if isinstance(inputs, TokenSet):
+        return inputs.rows(idx)
+    return TokenInputs(inputs.world, inputs.rows[idx], inputs.signals,
+                       None if inputs.on_route is None else inputs.on_route[idx])
 
 
 def joined_looks(first: FirstLook, second: FirstLook) -> FirstLook:

@@ -29,7 +29,6 @@ from kigras_sumo.actions import ActionVocab
 from kigras_sumo.allocator import retain_freed_memory
 from kigras_sumo.constants import DT_MODEL
 from kigras_sumo.data.sumo_network import SumoNetwork
-from kigras_sumo.far_view import with_far
 from kigras_sumo.geometry import centre_to_front, yaw_to_sumo_angle
 from kigras_sumo.guard import GuardConfig
 from kigras_sumo.joint_guard import first_look, guarded_sample, slot_rows_of
@@ -44,7 +43,7 @@ from kigras_sumo.sumo.listener import add_listener
 from kigras_sumo.sumo.shadow import follow_caps, hold_caps, reaching_sides
 from kigras_sumo.sumo.takeover import Counters, Driven, Fleet, TakeoverConfig
 from kigras_sumo.sumo.world import read_agents, read_signals, route_mask
-from kigras_sumo.tokens import StaticMap, build_tokens
+from kigras_sumo.tokens import StaticMap
 
 # How far (m) SUMO looks for a lane to put a moved vehicle on. moveToXY scores every lane
 # of every edge within this radius (default 100 m): in the bench city that is 60 µs a
@@ -67,8 +66,8 @@ class KigrasController:
         self.sim, self.model, self.net = sim, model, net
         self.takeover, self.sampling, self.guard = takeover, sampling, guard
         self.static = StaticMap.build(net.roadmap)
-        self.decider = (AheadModel if takeover.ahead else HereModel)(model, takeover.capacity,
-                                                                    self.static)
+        self.decider = (AheadModel if takeover.ahead else HereModel)(
+            model, takeover.capacity, self.static, guard.far_view_m if guard else 0.0)
         self.prev = torch.full((takeover.capacity,), model.cfg.start_token, dtype=torch.long)
         self.free = list(range(takeover.capacity))[::-1]
         self.driven: dict[str, Driven] = {}
@@ -256,16 +255,16 @@ class KigrasController:
         on_route = route_mask(self.sim, self.net, [(v, self.driven[v]) for v in vids],
                               self._lane_row, self.takeover.strategic_m)
         signals = read_signals(self.sim, self.net)
-        ts = build_tokens(world, rows, self.static, signals, on_route)
+        inputs = TokenInputs(world, rows, signals, on_route)  # the tokens: the decider's
         slots = torch.from_numpy(fleet_rows)
         with torch.inference_mode():
             if self.guard is None:
-                logits, _ = self.decider.logits(vids, ts, self.prev[slots], slots)
+                logits, _ = self.decider.logits(vids, inputs, self.prev[slots], slots)
                 act = sample(logits, self.sampling, self._gen)
             else:  # the guard's first look reads the world, not the logits: beside the model
                 logits, (view, look, leaders, fence) = self.decider.logits(
-                    vids, ts, self.prev[slots], slots,
-                    lambda: self._first_look(ts, vids, rows, world, index))
+                    vids, inputs, self.prev[slots], slots,
+                    lambda view_of: self._first_look(view_of, vids, world, index))
                 draw = guarded_sample(logits, view, self.guard, self.vocab, self.sampling,
                                       self._gen, states,
                                       slot_rows_of(view, rows, len(world.valid)), leaders,
@@ -279,21 +278,20 @@ class KigrasController:
         self.decider.ahead(vids, slots, act, lambda: TokenInputs(
             next_world(world, rows, states, u), rows, signals, on_route))
 
-    def _first_look(self, ts, vids: list[str], rows: np.ndarray, world,
-                    index: dict[str, int]):
+    def _first_look(self, view_of, vids: list[str], world, index: dict[str, int]):
         """The guard's first look (:func:`~kigras_sumo.joint_guard.first_look`) on its view
-        of the world — the tokens ``ts`` with the boxes farther ahead (``with_far``) — with
-        what it learns from SUMO beyond the tokens (:mod:`guard_inputs`): leaders along the
-        lanes and the lines to stop at, the carriageway's edges; returns the view, the
-        look, the leaders and the fence."""
-        view = (with_far(ts, world, rows, radius_m=self.guard.far_view_m)
-                if self.guard.far_view_m else ts)
+        of the world — ``view_of()``: the targets' tokens with the boxes farther ahead
+        (``with_far``), built by the decider meanwhile — with what it learns from SUMO
+        beyond the tokens (:mod:`guard_inputs`): leaders along the lanes and the lines to
+        stop at, the carriageway's edges; returns the view, the look, the leaders and the
+        fence."""
         steps = [self.driven[v].route_step for v in vids] if self.takeover.lane_end_s else None
         leaders = sumo_leaders(self.sim, vids, world, index, steps, self.guard.decel,
                                (self._links, self._leads_to))
         widths = [self.driven[v].width for v in vids]
         fence = (carriageway_fence(self.sim, vids, widths, self._carriage)
                  if self.guard.lane_fence else None)
+        view = view_of()
         look = self.decider.first_look(first_look, view, self.guard, self.vocab, leaders, fence)
         return view, look, leaders, fence
 
