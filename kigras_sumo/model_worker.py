@@ -8,10 +8,12 @@ a fresh interpreter, ``python -m kigras_sumo.model_worker FD``, over a socket pa
 fork of a process whose torch has run deadlocks in OpenMP, and multiprocessing's spawn
 and fork server run the parent's main script again: a user's script without a
 ``__main__`` guard would start its simulation twice) — hands it the model's
-configuration and weights once, and then takes *jobs*: a decision's token sets, previous
-actions and KV-cache slots, and the slots to forget first. The child keeps the KV cache
-(:class:`~kigras_sumo.kvcache.TemporalCache`) and answers each job with its logits, in
-the order the jobs came. Arrays go through the socket as raw bytes, not pickled (a
+configuration and weights once, and then takes *jobs*: a decision's token sets (or the
+world they are built from), previous actions and KV-cache slots, and the slots to forget
+first; the guard's view of a world (built, answered and kept); the guard's first look at
+some rows (of a view sent, or of the one kept). The child keeps the KV cache
+(:class:`~kigras_sumo.kvcache.TemporalCache`) and answers each job, in the order the jobs
+came. Arrays go through the socket as raw bytes, not pickled (a
 405-car decision: 5 MB of tokens, 6.4 MB of logits).
 """
 
@@ -80,7 +82,8 @@ class ModelWorker:
     """A child process holding ``model`` (a KigrasModel, its weights copied once), a KV
     cache of ``capacity`` slots and ``static``, the network's map (for jobs of token
     inputs), running torch on ``threads`` threads. :meth:`submit` (a decision step's
-    logits) and :meth:`submit_look` (the guard's first look) hand it a job and return
+    logits), :meth:`submit_view` (the guard's view) and :meth:`submit_look` (the guard's
+    first look) hand it a job and return
     once it has the bytes; :meth:`collect` waits for the oldest job's answer. Jobs run one
     after another, in order. :meth:`close` (or the parent's exit: the child reads the end
     of its socket) ends it."""
@@ -144,8 +147,9 @@ class ModelWorker:
         self.pending += 1
 
     def collect(self):
-        """The answer to the oldest job not yet collected: (B, A) float32 logits, or for
-        :meth:`submit_look` the :class:`~kigras_sumo.joint_guard.FirstLook`. Raises
+        """The answer to the oldest job not yet collected: (B, A) float32 logits, for
+        :meth:`submit_view` the view's TokenSet, for :meth:`submit_look` the
+        :class:`~kigras_sumo.joint_guard.FirstLook`. Raises
         WorkerError where the child failed that job or is gone."""
         if not self.pending:
             raise WorkerError("no job to collect")

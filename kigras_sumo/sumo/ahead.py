@@ -9,8 +9,10 @@ and predicts everything else (SUMO's vehicles and persons at constant velocity,
 forward runs in a :class:`~kigras_sumo.model_worker.ModelWorker` (which builds those
 tokens itself, from the world's few hundred kB) while SUMO steps
 (libsumo holds the GIL for its whole step: a thread could not). At τ + 0.5 the guard
-reads the world as it is and draws from those logits. Vehicles taken over since (no
-logits yet) are decided at the instant, in a small job of their own. Measured with
+reads the world as it is and draws from those logits: the worker builds the guard's view
+of it (the tokens with the boxes farther ahead) while this process reads SUMO's leaders
+and fence, keeps it, and takes part of the guard's first look. Vehicles taken over since
+(no logits yet) are decided at the instant, in a small job of their own. Measured with
 ``tools/stale_others.py`` before this was built (the same view: others 0.5 s late at
 constant velocity), twelve freeway hours: 16 collisions in 34,351 driven km against 19 in
 34,322 seeing them as they are — no visible cost (``docs/benchmarks.md``, 24th session).
