@@ -8,7 +8,7 @@ from kigras_sumo.kvcache import TemporalCache
 from kigras_sumo.model import KigrasModel, ModelConfig
 from kigras_sumo.model_worker import ModelWorker, WorkerError
 from kigras_sumo.rollout import token_batch
-from kigras_sumo.sumo.ahead import AheadModel, HereModel, moved_on
+from kigras_sumo.sumo.ahead import AheadModel, HereModel, SplitView, moved_on
 from kigras_sumo.tokens import TokenSet, WorldState
 
 NO_RESETS = np.zeros(0, np.int64)
@@ -220,7 +220,9 @@ def test_the_guards_first_look_shared_with_the_worker_is_the_look_of_one_pass(mo
     try:
         for lead, fen in ((leaders, fence), (None, None)):
             want = first_look(ts, cfg, vocab, lead, fen)
-            got = ahead.first_look(first_look, ts, cfg, vocab, lead, fen)
+            seen, got = ahead.first_look(first_look, SplitView(30, lambda: ts, None), cfg,
+                                         vocab, lead, fen)
+            assert seen is ts
             assert torch.equal(got.unsafe, want.unsafe) and got.unsafe.any()
             assert torch.equal(got.own.hard, want.own.hard)
             np.testing.assert_array_equal(got.own.curve, want.own.curve)
@@ -273,23 +275,33 @@ def test_the_guards_view_built_in_the_worker_is_the_view_built_here_and_its_rows
         worker.close()
 
 
-def test_a_round_ahead_of_token_inputs_decides_as_here_and_survives_a_failing_look():
-    """Inputs, not tokens: the newcomers' tokens and the guard's view are built in the
-    worker; a guard that fails in one decision leaves none of its answers for the next."""
+def test_a_round_ahead_of_token_inputs_decides_as_here_and_survives_a_failing_look(
+        monkeypatch):
+    """Inputs, not tokens: the newcomers' tokens and part of the guard's view are built
+    in the worker, which looks at its rows of the view itself; a guard that fails in one
+    decision leaves none of its answers for the next."""
+    import kigras_sumo.sumo.ahead as ahead_module
+    from kigras_sumo.actions import ActionVocab
+    from kigras_sumo.guard import GuardConfig
+    from kigras_sumo.joint_guard import first_look
+
+    monkeypatch.setattr(ahead_module, "LOOK_SPLIT_ROWS", 4)
     inputs, static = _grid_inputs(7)
+    cfg, vocab = GuardConfig(), ActionVocab()
+    guard = lambda d: lambda view: d.first_look(first_look, view, cfg, vocab, None, None)  # noqa: E731
     vids, slots, prev = list("abcdef"), torch.arange(6), torch.arange(6) + 3
     here = HereModel(tiny_model(), 8, static, view_m=60.0)
     ahead = AheadModel(tiny_model(), 8, static, view_m=60.0)
 
-    def failing(view_of):
-        view_of()
+    def failing(view):
+        view.mine()
         raise RuntimeError("a guard's bug")
 
     try:
         for d in (here, ahead):
             for k in range(6):
                 d.reset(k)
-        want, seen = here.logits(vids, inputs, prev, slots, lambda view_of: view_of())
+        want, (seen, look) = here.logits(vids, inputs, prev, slots, guard(here))
         with pytest.raises(RuntimeError, match="bug"):
             ahead.logits(vids, inputs, prev, slots, failing)
         assert not ahead._early and not ahead._kinds and ahead.failure is None
@@ -297,8 +309,9 @@ def test_a_round_ahead_of_token_inputs_decides_as_here_and_survives_a_failing_lo
         ahead = AheadModel(tiny_model(), 8, static, view_m=60.0)
         for k in range(6):
             ahead.reset(k)
-        got, view = ahead.logits(vids, inputs, prev, slots, lambda view_of: view_of())
-        assert view is ahead._kept and _same_tokens(view, seen)
+        got, (view, shared) = ahead.logits(vids, inputs, prev, slots, guard(ahead))
+        assert _same_tokens(view, seen) and torch.equal(shared.unsafe, look.unsafe)
+        assert torch.equal(shared.own.hard, look.own.hard) and ahead._sent == 3  # view, now, look
         torch.testing.assert_close(got, want, rtol=0, atol=1e-5)
     finally:
         ahead.close()

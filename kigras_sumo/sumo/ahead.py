@@ -22,6 +22,7 @@ from __future__ import annotations
 
 from collections import deque
 from collections.abc import Callable
+from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
@@ -81,8 +82,8 @@ class HereModel:
         """(B, A) logits of the decision now of the targets ``vids`` (what their tokens
         are built from, or the tokens; previous actions ``prev`` (B,), cache ``slots``
         (B,)), and ``beside(view)`` — run beside the fusion
-        (:func:`~kigras_sumo.parallel.beside_map`; ``view()``: the guard's view of the
-        targets, :meth:`view_of`); None: not run."""
+        (:func:`~kigras_sumo.parallel.beside_map`; ``view``: this decider's handle on the
+        guard's view of the targets, for :meth:`first_look`); None: not run."""
         ts = self.tokens(inputs)
         batch = token_batch(ts, prev)
         with torch.inference_mode():
@@ -100,22 +101,25 @@ class HereModel:
         return build_tokens(inputs.world, inputs.rows, self.static, inputs.signals,
                             inputs.on_route)
 
-    def view_of(self, inputs: TokenInputs | TokenSet, ts: TokenSet) -> TokenSet:
-        """The guard's view: the tokens ``ts`` of ``inputs`` with the boxes up to ``view_m``
-        farther ahead (tokens given as such: those)."""
-        if isinstance(inputs, TokenSet) or not self.view_m:
-            return ts
-        return with_far(ts, inputs.world, inputs.rows, radius_m=self.view_m)
+    def view_of(self, inputs: TokenInputs | TokenSet, ts: TokenSet | None = None) -> TokenSet:
+        """The guard's view: the tokens of ``inputs`` (``ts`` if built already) with the
+        boxes up to ``view_m`` farther ahead (tokens given as such: those)."""
+        if isinstance(inputs, TokenSet):
+            return inputs
+        return guard_view(inputs, self.static, self.view_m, ts)
 
     def ahead(self, vids: list[str], slots: torch.Tensor, act: torch.Tensor,
               next_inputs: Callable[[], TokenInputs]) -> None:
         """Nothing: this model decides at the instant."""
 
     @staticmethod
-    def first_look(look: Callable, view: TokenSet, cfg, vocab, leaders, fence):
-        """``look(view, cfg, vocab, leaders, fence)``: the guard's first look
+    def first_look(look: Callable, view: Callable[[], TokenSet], cfg, vocab, leaders, fence
+                   ) -> tuple[TokenSet, Any]:
+        """The guard's view (``view()``, the handle :meth:`logits` gave ``beside``) and
+        ``look(view, cfg, vocab, leaders, fence)`` on it: the guard's first look
         (:func:`~kigras_sumo.joint_guard.first_look`), here."""
-        return look(view, cfg, vocab, leaders, fence)
+        seen = view()
+        return seen, look(seen, cfg, vocab, leaders, fence)
 
     def close(self) -> None:
         """Nothing to end."""
@@ -140,7 +144,6 @@ class AheadModel:
         self._kinds: dict[int, str] = {}  # … and of those collected, not yet wanted: kind
         self._early: dict[int, Any] = {}  # answers collected before they were wanted
         self._sent = 0  # jobs submitted so far (a job's number: its place in the order)
-        self._kept: TokenSet | None = None  # the view the worker built and keeps
         try:
             self.worker = ModelWorker(model, capacity, static=static)
         except (WorkerError, OSError) as e:  # no process to be had: decide here
@@ -158,7 +161,8 @@ class AheadModel:
                ) -> tuple[torch.Tensor, Any]:
         """As :meth:`HereModel.logits`: those of the job ahead where it holds the vehicle
         (in the same slot), a job now for the others; ``beside(view)`` runs here meanwhile,
-        ``view()`` the guard's view, built in the worker from ``inputs``."""
+        ``view`` the guard's view of ``inputs`` in the making (a :class:`SplitView`: part
+        of it built in the worker)."""
         if self.here is None:
             try:
                 return self._from_worker(vids, inputs, prev, slots, beside)
@@ -173,10 +177,10 @@ class AheadModel:
             keys = list(zip(vids, slots.tolist(), strict=True))
             ready = [k for k, key in enumerate(keys) if key in rows_ahead]
             new = np.array([k for k, key in enumerate(keys) if key not in rows_ahead], int)
-            view = self._submit_view(inputs) if beside is not None else None
+            view = self._split_view(inputs) if beside is not None else None
             mine = (self._submit(_subset(inputs, new), prev[new], slots[new]) if len(new)
                     else None)
-            extra = beside(lambda: self._answer(view)) if beside is not None else None
+            extra = beside(view) if beside is not None else None
             out = torch.empty(len(vids), self.model.cfg.num_actions)
             if ahead is not None:
                 got = self._answer(ahead)
@@ -187,28 +191,56 @@ class AheadModel:
         finally:  # every answer of this instant taken (a failure in beside: dropped)
             self._settle()
 
-    def _submit_view(self, inputs: TokenInputs | TokenSet) -> int | TokenSet:
-        """The guard's view of ``inputs``, built in the worker (which keeps it for the
-        look it shares); tokens given as such are the view."""
+    def _split_view(self, inputs: TokenInputs | TokenSet) -> SplitView:
+        """The guard's view of ``inputs``, its last LOOK_SHARE of the rows (from
+        LOOK_SPLIT_ROWS targets on) built in the worker — which keeps them for its share
+        of the first look — the others here when asked (tokens given as such: the view,
+        all here)."""
         if isinstance(inputs, TokenSet):
-            return inputs
-        self.worker.submit_view(inputs, self.view_m)
-        return self._sent_job("view")
+            return SplitView(len(inputs.agent_mask), lambda: inputs, None)
+        n = len(inputs.rows)
+        k = n - round(LOOK_SHARE * n) if n >= LOOK_SPLIT_ROWS else n
+        job = None
+        if k < n:
+            self.worker.submit_view(_subset(inputs, np.arange(k, n)), self.view_m)
+            job = self._sent_job("view")
+        return SplitView(k, lambda: guard_view(_subset(inputs, np.arange(k)), self.static,
+                                               self.view_m), job)
 
-    def first_look(self, look: Callable, view: TokenSet, cfg, vocab, leaders, fence):
-        """As :meth:`HereModel.first_look`, the last LOOK_SHARE of the rows in the worker
-        while ``look`` takes the others here (the rules of a row read only that row)."""
+    def first_look(self, look: Callable, view: SplitView | Callable[[], TokenSet], cfg, vocab,
+                   leaders, fence) -> tuple[TokenSet, Any]:
+        """As :meth:`HereModel.first_look`, the worker's rows of a :class:`SplitView`
+        looked at there while ``look`` takes the others here (the rules of a row read only
+        that row; the view of the worker's rows is its answer). A view all here is shared
+        the same way from LOOK_SPLIT_ROWS rows on, the worker's rows sent."""
+        if self.here is not None or not isinstance(view, SplitView):
+            return HereModel.first_look(look, view, cfg, vocab, leaders, fence)
+        if view.job is None:
+            return self._shared_look(look, view.mine(), cfg, vocab, leaders, fence)
+        theirs, here = slice(view.k, None), slice(view.k)
+        self.worker.submit_look(slice(None), cfg, take_rows(leaders, theirs),
+                                take_rows(fence, theirs))
+        job = self._sent_job("look")
+        seen = view.mine()
+        mine = look(seen, cfg, vocab, take_rows(leaders, here), take_rows(fence, here))
+        seen = TokenSet.concat([seen, self._answer(view.job)])
+        return seen, joined_looks(mine, self._answer(job))
+
+    def _shared_look(self, look: Callable, view: TokenSet, cfg, vocab, leaders, fence
+                     ) -> tuple[TokenSet, Any]:
+        """``view`` and its first look, the last LOOK_SHARE of its rows sent to the worker
+        from LOOK_SPLIT_ROWS rows on."""
         n = len(view.agent_mask)
-        if self.here is not None or n < LOOK_SPLIT_ROWS:
-            return look(view, cfg, vocab, leaders, fence)
+        if n < LOOK_SPLIT_ROWS:
+            return view, look(view, cfg, vocab, leaders, fence)
         k = n - round(LOOK_SHARE * n)
         theirs = slice(k, None)
-        self.worker.submit_look(theirs if view is self._kept else view.rows(theirs), cfg,
-                                take_rows(leaders, theirs), take_rows(fence, theirs))
+        self.worker.submit_look(view.rows(theirs), cfg, take_rows(leaders, theirs),
+                                take_rows(fence, theirs))
         job = self._sent_job("look")
         mine = look(view.rows(slice(k)), cfg, vocab, take_rows(leaders, slice(k)),
                     take_rows(fence, slice(k)))
-        return joined_looks(mine, self._answer(job))
+        return view, joined_looks(mine, self._answer(job))
 
     def _sent_job(self, kind: str) -> int:
         job, self._sent = self._sent, self._sent + 1
@@ -225,10 +257,7 @@ class AheadModel:
         if isinstance(job, TokenSet):
             return job
         while job not in self._early:
-            got = self._jobs.popleft()
-            self._early[got] = self.worker.collect()
-            if self._kinds[got] == "view":
-                self._kept = self._early[got]
+            self._early[self._jobs.popleft()] = self.worker.collect()
         del self._kinds[job]
         return self._early.pop(job)
 
@@ -267,10 +296,29 @@ class AheadModel:
         self._early.clear()
         self._jobs.clear()
         self._kinds.clear()
-        self._kept = None
         if self.worker is not None:
             self.worker.close()
             self.worker = None
+
+
+@dataclass(frozen=True)
+class SplitView:
+    """The guard's view of a decision's targets in the making: rows ``[:k]`` built here
+    by ``mine()``, the others by the worker's job ``job`` (None: all here)."""
+
+    k: int
+    mine: Callable[[], TokenSet]
+    job: int | None
+
+
+def guard_view(inputs: TokenInputs, static: StaticMap, view_m: float,
+               ts: TokenSet | None = None) -> TokenSet:
+    """The guard's view of the targets of ``inputs``: their tokens (``ts`` if built
+    already) with the boxes up to ``view_m`` m farther ahead (0: the tokens alone). Each
+    row is its target's own: the view of some rows is those rows of the view."""
+    ts = build_tokens(inputs.world, inputs.rows, static, inputs.signals,
+                      inputs.on_route) if ts is None else ts
+    return with_far(ts, inputs.world, inputs.rows, radius_m=view_m) if view_m else ts
 
 
 def _subset(inputs: TokenInputs | TokenSet, idx: np.ndarray) -> TokenInputs | TokenSet:

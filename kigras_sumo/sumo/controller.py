@@ -280,19 +280,19 @@ class KigrasController:
 
     def _first_look(self, view_of, vids: list[str], world, index: dict[str, int]):
         """The guard's first look (:func:`~kigras_sumo.joint_guard.first_look`) on its view
-        of the world — ``view_of()``: the targets' tokens with the boxes farther ahead
-        (``with_far``), built by the decider meanwhile — with what it learns from SUMO
-        beyond the tokens (:mod:`guard_inputs`): leaders along the lanes and the lines to
-        stop at, the carriageway's edges; returns the view, the look, the leaders and the
-        fence."""
+        of the world — the targets' tokens with the boxes farther ahead (``with_far``),
+        built by the decider meanwhile (``view_of``: its handle on it) — with what it
+        learns from SUMO beyond the tokens (:mod:`guard_inputs`): leaders along the lanes
+        and the lines to stop at, the carriageway's edges; returns the view, the look, the
+        leaders and the fence."""
         steps = [self.driven[v].route_step for v in vids] if self.takeover.lane_end_s else None
         leaders = sumo_leaders(self.sim, vids, world, index, steps, self.guard.decel,
                                (self._links, self._leads_to))
         widths = [self.driven[v].width for v in vids]
         fence = (carriageway_fence(self.sim, vids, widths, self._carriage)
                  if self.guard.lane_fence else None)
-        view = view_of()
-        look = self.decider.first_look(first_look, view, self.guard, self.vocab, leaders, fence)
+        view, look = self.decider.first_look(first_look, view_of, self.guard, self.vocab,
+                                             leaders, fence)
         return view, look, leaders, fence
 
     def _move(self) -> None:
