@@ -1,8 +1,8 @@
 """Two ways of running a guarded decision round, paired in one simulation; prints JSON.
 
-    python tools/paired_rounds.py [--pair beside|chunk_order|against|ahead] [--rev REV]
-                                  [--grid 10] [--driven 500] [--window 30] [--warmup 400]
-                                  [--sublane 0.8] [--out F]
+    python tools/paired_rounds.py [--pair beside|chunk_order|against|ahead|look_share|view_split]
+                                  [--rev REV] [--shares A,B] [--grid 10] [--driven 500]
+                                  [--window 30] [--warmup 400] [--sublane 0.8] [--out F]
 
 On ``bench_cosim.py``'s city (the same cached network, demand, warm-up and attachment,
 ``--guard --junctions sumo``), the controller's decision rounds alternate between two
@@ -29,6 +29,13 @@ ways, ``A`` and ``B``, of the pair asked for:
   :mod:`kigras_sumo.sumo.ahead`). Each way keeps its own KV cache, which misses the
   other's rounds and takeovers, and a job ahead is used a round later than it would be
   — the driving differs a little from either way alone; the time of a round does not.
+- ``look_share``: a round ahead (``run --ahead``), the share of the guard's view and first
+  look the worker takes (``sumo/ahead.py``'s ``LOOK_SHARE``) at ``--shares``' two values
+  (``share_a``, ``share_b``). The same draws to the bit either way (a row's view and look
+  are its own), so the simulation is that of one way.
+- ``view_split``: a round ahead, the guard's view built here and the worker's rows of it
+  sent for its share of the first look (``here``: ``VIEW_SPLIT`` off) against the worker
+  building and keeping its rows itself (``split``, the shipped way). The same draws.
 
 So one simulation serves both; each round is timed twice — its decision alone, and the
 whole round until the next decision (SUMO's steps and the controller's per-step work
@@ -53,12 +60,15 @@ from bench_kinematics import emit, machine  # noqa: E402
 from guarded_city import add_city_args, guarded_city  # noqa: E402
 
 import kigras_sumo.model as model_module  # noqa: E402
+import kigras_sumo.sumo.ahead as ahead_module  # noqa: E402
 import kigras_sumo.sumo.controller as controller  # noqa: E402
 from kigras_sumo.model import Block, StepBatch, chunks_in_order  # noqa: E402
 from kigras_sumo.parallel import beside_map, thread_map  # noqa: E402
+from kigras_sumo.sumo.ahead import LOOK_SHARE, VIEW_SPLIT  # noqa: E402
 
 PAIRS = {"beside": ("sequential", "beside"), "chunk_order": ("agents", "tokens"),
-         "against": ("rev", "tree"), "ahead": ("here", "ahead")}
+         "against": ("rev", "tree"), "ahead": ("here", "ahead"),
+         "look_share": ("share_a", "share_b"), "view_split": ("here", "split")}
 GUARD = {"first_look": controller.first_look, "guarded_sample": controller.guarded_sample}
 FUSION = {"chunks_in_order": chunks_in_order, "first_only": Block.first_only,
           "_packed": model_module._packed}
@@ -115,6 +125,10 @@ def choose(ctl, pair: str, mode: str, other: dict | None = None) -> None:
         controller.beside_map = beside_map if mode == "beside" else _sequential
     elif pair == "ahead":
         ctl.decider = other[mode]
+    elif pair == "look_share":
+        ahead_module.LOOK_SHARE = other[mode]
+    elif pair == "view_split":
+        ahead_module.VIEW_SPLIT = mode == "split"
     elif pair == "against":
         _use(other if mode == "rev" else {**GUARD, **FUSION})
     elif mode == "agents":
@@ -153,6 +167,7 @@ def paired(sim, ctl, steps: int, pair: str = "beside", other: dict | None = None
         if pair == "ahead":
             ctl.decider = other["here"]
             other["ahead"].close()
+        ahead_module.LOOK_SHARE, ahead_module.VIEW_SPLIT = LOOK_SHARE, VIEW_SPLIT
         _use({**GUARD, **FUSION})
         ctl.model.__dict__.pop("encode_chunks", None)
     return times
@@ -179,6 +194,7 @@ def main(argv: list[str] | None = None) -> int:
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("--pair", choices=sorted(PAIRS), default="beside")
     p.add_argument("--rev", default="HEAD", help="the other commit of --pair against")
+    p.add_argument("--shares", default="0.45,0.55", help="the two shares of --pair look_share")
     add_city_args(p, 30.0)
     p.add_argument("--out", type=Path)
     args = p.parse_args(argv)
@@ -187,17 +203,22 @@ def main(argv: list[str] | None = None) -> int:
         from other_tree import package_at
 
         other = _parts_of(package_at(args.rev))
+    args.ahead = args.ahead or args.pair in ("look_share", "view_split")
+    if args.pair == "look_share":
+        other = dict(zip(PAIRS["look_share"], map(float, args.shares.split(",")), strict=True))
     with guarded_city(args) as (sim, ctl):
         if args.pair == "ahead":
             from kigras_sumo.sumo.ahead import AheadModel
 
             other = {"here": ctl.decider,
-                     "ahead": AheadModel(ctl.model, ctl.takeover.capacity, ctl.static)}
+                     "ahead": AheadModel(ctl.model, ctl.takeover.capacity, ctl.static,
+                                         ctl.guard.far_view_m)}
         times = paired(sim, ctl, round(args.window / sim.simulation.getDeltaT()), args.pair,
                        other)
         driven = len(ctl.driven)
     emit({"benchmark": "paired_rounds", "pair": args.pair, "machine": machine(),
           **({"rev": args.rev} if args.pair == "against" else {}),
+          **({"shares": other} if args.pair == "look_share" else {}),
           "grid": args.grid, "driven_asked": args.driven, "driven_at_end": driven,
           "window_s": args.window, "threads": torch.get_num_threads(),
           **summarise(times)}, args.out)

@@ -41,6 +41,8 @@ from kigras_sumo.tokens import StaticMap, TokenSet, WorldState, build_tokens
 
 LOOK_SHARE = 0.45  # of the guard's first look in the worker (it unpacks and packs too) …
 LOOK_SPLIT_ROWS = 64  # … from this many targets on
+VIEW_SPLIT = True  # … and its rows of the guard's view built there (False: all here, the
+# worker's rows sent to it; the same draws — tools/paired_rounds.py --pair view_split)
 
 
 def moved_on(world: WorldState, h: float) -> WorldState:
@@ -77,7 +79,7 @@ class HereModel:
         self.cache.reset(torch.tensor([slot]))
 
     def logits(self, vids: list[str], inputs: TokenInputs | TokenSet, prev: torch.Tensor,
-               slots: torch.Tensor, beside: Callable[[Callable[[], TokenSet]], Any] | None = None
+               slots: torch.Tensor, beside: Callable[[Any], Any] | None = None
                ) -> tuple[torch.Tensor, Any]:
         """(B, A) logits of the decision now of the targets ``vids`` (what their tokens
         are built from, or the tokens; previous actions ``prev`` (B,), cache ``slots``
@@ -157,7 +159,7 @@ class AheadModel:
         self._job = {key: row for key, row in self._job.items() if key[1] != slot}
 
     def logits(self, vids: list[str], inputs: TokenInputs | TokenSet, prev: torch.Tensor,
-               slots: torch.Tensor, beside: Callable[[Callable[[], TokenSet]], Any] | None = None
+               slots: torch.Tensor, beside: Callable[[Any], Any] | None = None
                ) -> tuple[torch.Tensor, Any]:
         """As :meth:`HereModel.logits`: those of the job ahead where it holds the vehicle
         (in the same slot), a job now for the others; ``beside(view)`` runs here meanwhile,
@@ -198,6 +200,9 @@ class AheadModel:
         all here)."""
         if isinstance(inputs, TokenSet):
             return SplitView(len(inputs.agent_mask), lambda: inputs, None)
+        if not VIEW_SPLIT:
+            return SplitView(len(inputs.rows),
+                             lambda: guard_view(inputs, self.static, self.view_m), None)
         n = len(inputs.rows)
         k = n - round(LOOK_SHARE * n) if n >= LOOK_SPLIT_ROWS else n
         job = None
