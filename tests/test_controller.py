@@ -294,3 +294,17 @@ def test_the_guards_first_look_beside_the_model_draws_what_it_draws_after_it(
     assert beside.counters.decisions > 50 and beside.counters.errors == 0
     assert beside.counters.decisions == after.counters.decisions
     assert with_beside == with_after
+
+
+def test_a_driven_cars_state_and_action_are_its_row_of_the_fleet():
+    from kigras_sumo.sumo.takeover import Driven, Fleet
+
+    fleet = Fleet(4)
+    car = Driven(2, fleet, ("e",), 0, 4.5, 1.8, 0, 0, 1.0)
+    car.state = np.array([1.0, 2.0, 0.5, 10.0])  # a write goes into the row …
+    car.state[3] += 1.0  # … and so does one through the view
+    car.action = (0.5, -0.1)
+    assert fleet.states[2].tolist() == [1.0, 2.0, 0.5, 11.0]
+    assert fleet.actions[2].tolist() == [0.5, -0.1] and not fleet.states[[0, 1, 3]].any()
+    fleet.states[[2]] = 0.0  # the controller's integration writes the rows in place
+    assert car.state.tolist() == [0.0] * 4

@@ -10,7 +10,7 @@ from test_model import random_batch
 from kigras_sumo.model import KigrasModel, ModelConfig
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tools"))
-from paired_rounds import _by_agents, summarise  # noqa: E402
+from paired_rounds import _by_agents, choose, summarise  # noqa: E402
 
 
 def test_pairs_are_neighbouring_rounds_and_the_first_is_left_out():
@@ -37,3 +37,18 @@ def test_the_chunk_orders_it_pairs_give_the_same_scene_tokens():
             assert len(chunks) == 5
             torch.testing.assert_close(join([model.fuse(c) for c in chunks]), whole,
                                        atol=1e-6, rtol=1e-6)
+
+
+def test_the_worker_share_pairs_switch_the_module_setting_they_name():
+    import kigras_sumo.sumo.ahead as ahead
+
+    shares = {"share_a": 0.3, "share_b": 0.6}
+    try:
+        choose(None, "look_share", "share_b", shares)
+        assert ahead.LOOK_SHARE == 0.6
+        choose(None, "view_split", "here")
+        assert ahead.VIEW_SPLIT is False
+        choose(None, "view_split", "split")
+        assert ahead.VIEW_SPLIT is True
+    finally:
+        ahead.LOOK_SHARE, ahead.VIEW_SPLIT = 0.45, True
