@@ -98,10 +98,7 @@ class HereModel:
 
     def tokens(self, inputs: TokenInputs | TokenSet) -> TokenSet:
         """The model's tokens of ``inputs`` (built: :func:`~kigras_sumo.tokens.build_tokens`)."""
-        if isinstance(inputs, TokenSet):
-            return inputs
-        return build_tokens(inputs.world, inputs.rows, self.static, inputs.signals,
-                            inputs.on_route)
+        return inputs if isinstance(inputs, TokenSet) else built_tokens(inputs, self.static)
 
     def view_of(self, inputs: TokenInputs | TokenSet, ts: TokenSet | None = None) -> TokenSet:
         """The guard's view: the tokens of ``inputs`` (``ts`` if built already) with the
@@ -222,14 +219,9 @@ class AheadModel:
             return HereModel.first_look(look, view, cfg, vocab, leaders, fence)
         if view.job is None:
             return self._shared_look(look, view.mine(), cfg, vocab, leaders, fence)
-        theirs, here = slice(view.k, None), slice(view.k)
-        self.worker.submit_look(slice(None), cfg, take_rows(leaders, theirs),
-                                take_rows(fence, theirs))
-        job = self._sent_job("look")
-        seen = view.mine()
-        mine = look(seen, cfg, vocab, take_rows(leaders, here), take_rows(fence, here))
-        seen = TokenSet.concat([seen, self._answer(view.job)])
-        return seen, joined_looks(mine, self._answer(job))
+        seen, joined = self._look_in_two(look, view.k, slice(None), view.mine, cfg, vocab,
+                                         leaders, fence)  # (the worker's kept rows: all)
+        return TokenSet.concat([seen, self._answer(view.job)]), joined
 
     def _shared_look(self, look: Callable, view: TokenSet, cfg, vocab, leaders, fence
                      ) -> tuple[TokenSet, Any]:
@@ -239,13 +231,22 @@ class AheadModel:
         if n < LOOK_SPLIT_ROWS:
             return view, look(view, cfg, vocab, leaders, fence)
         k = n - round(LOOK_SHARE * n)
-        theirs = slice(k, None)
-        self.worker.submit_look(view.rows(theirs), cfg, take_rows(leaders, theirs),
-                                take_rows(fence, theirs))
+        _, joined = self._look_in_two(look, k, view.rows(slice(k, None)),
+                                      lambda: view.rows(slice(k)), cfg, vocab, leaders, fence)
+        return view, joined
+
+    def _look_in_two(self, look: Callable, k: int, theirs: TokenSet | slice,
+                     mine: Callable[[], TokenSet], cfg, vocab, leaders, fence
+                     ) -> tuple[TokenSet, FirstLook]:
+        """The first look of rows ``[k:]`` in the worker (``theirs``: their view, or the
+        rows of the view it keeps) while ``look`` takes rows ``[:k]`` here (``mine()``:
+        their view, built meanwhile); returns that view and the two looks joined."""
+        back, here = slice(k, None), slice(k)
+        self.worker.submit_look(theirs, cfg, take_rows(leaders, back), take_rows(fence, back))
         job = self._sent_job("look")
-        mine = look(view.rows(slice(k)), cfg, vocab, take_rows(leaders, slice(k)),
-                    take_rows(fence, slice(k)))
-        return view, joined_looks(mine, self._answer(job))
+        seen = mine()
+        ours = look(seen, cfg, vocab, take_rows(leaders, here), take_rows(fence, here))
+        return seen, joined_looks(ours, self._answer(job))
 
     def _sent_job(self, kind: str) -> int:
         job, self._sent = self._sent, self._sent + 1
@@ -257,10 +258,8 @@ class AheadModel:
         """The number of the job of ``kind`` not yet wanted (None: there is none)."""
         return next((job for job, k in self._kinds.items() if k == kind), None)
 
-    def _answer(self, job: int | TokenSet):
+    def _answer(self, job: int):
         """The worker's answer to ``job`` (the answers before it kept for their turn)."""
-        if isinstance(job, TokenSet):
-            return job
         while job not in self._early:
             self._early[self._jobs.popleft()] = self.worker.collect()
         del self._kinds[job]
@@ -316,13 +315,17 @@ class SplitView:
     job: int | None
 
 
+def built_tokens(inputs: TokenInputs, static: StaticMap) -> TokenSet:
+    """The model's tokens of the targets of ``inputs`` on the map ``static``."""
+    return build_tokens(inputs.world, inputs.rows, static, inputs.signals, inputs.on_route)
+
+
 def guard_view(inputs: TokenInputs, static: StaticMap, view_m: float,
                ts: TokenSet | None = None) -> TokenSet:
     """The guard's view of the targets of ``inputs``: their tokens (``ts`` if built
     already) with the boxes up to ``view_m`` m farther ahead (0: the tokens alone). Each
     row is its target's own: the view of some rows is those rows of the view."""
-    ts = build_tokens(inputs.world, inputs.rows, static, inputs.signals,
-                      inputs.on_route) if ts is None else ts
+    ts = built_tokens(inputs, static) if ts is None else ts
     return with_far(ts, inputs.world, inputs.rows, radius_m=view_m) if view_m else ts
 
 
