@@ -4,10 +4,11 @@ simulator steps.
 libsumo holds the GIL for the whole of ``simulationStep`` (measured on ``bench_cosim``'s
 city, 1,190 vehicles: a Python thread beside it ran 17 % of the time), so a thread cannot
 run the model then; a process can, on the other core. :class:`ModelWorker` starts one —
-a fresh interpreter, ``python -m kigras_sumo.model_worker FD``, over a socket pair (a
-fork of a process whose torch has run deadlocks in OpenMP, and multiprocessing's spawn
-and fork server run the parent's main script again: a user's script without a
-``__main__`` guard would start its simulation twice) — hands it the model's
+a fresh interpreter running this file's code (not a ``kigras_sumo`` of its working
+directory: ``-m`` would import that one first), over a socket pair (a fork of a process
+whose torch has run deadlocks in OpenMP, and multiprocessing's spawn and fork server run
+the parent's main script again: a user's script without a ``__main__`` guard would
+start its simulation twice) — hands it the model's
 configuration and weights once, and then takes *jobs*: a decision's token sets (or the
 world they are built from), previous actions and KV-cache slots, and the slots to forget
 first; the guard's view of a world (built, answered and kept); the guard's first look at
@@ -26,11 +27,16 @@ import sys
 import threading
 from dataclasses import dataclass, fields
 from multiprocessing.connection import Connection
+from pathlib import Path
 
 import numpy as np
 import torch
 
 from kigras_sumo.tokens import StaticMap, TokenSet, WorldState, build_tokens
+
+_ROOT = str(Path(__file__).resolve().parents[1])  # where this kigras_sumo was imported from
+_CHILD = (f"import sys; sys.path.insert(0, {_ROOT!r}); "  # this code, not the package of
+          "from kigras_sumo.model_worker import main; main(sys.argv[1:])")  # the cwd's
 
 
 class WorkerError(RuntimeError):
@@ -91,8 +97,8 @@ class ModelWorker:
     def __init__(self, model, capacity: int, threads: int = 1,
                  static: StaticMap | None = None) -> None:
         ours, theirs = socket.socketpair()
-        self._proc = subprocess.Popen([sys.executable, "-m", "kigras_sumo.model_worker",
-                                       str(theirs.fileno())], pass_fds=[theirs.fileno()])
+        self._proc = subprocess.Popen([sys.executable, "-c", _CHILD, str(theirs.fileno())],
+                                      pass_fds=[theirs.fileno()])
         theirs.close()
         self._conn = Connection(ours.detach())
         self.pending = 0  # jobs submitted, not yet collected
@@ -324,5 +330,10 @@ def _tokens(header: tuple, arrays: list[np.ndarray], static: StaticMap | None) -
     return build_tokens(world, rows, static, signals, on_route)
 
 
+def main(argv: list[str]) -> None:
+    """The child's entry: ``argv`` the socket's file descriptor."""
+    _serve(Connection(int(argv[0])))
+
+
 if __name__ == "__main__":
-    _serve(Connection(int(sys.argv[1])))
+    main(sys.argv[1:])

@@ -83,6 +83,24 @@ def test_a_job_of_token_inputs_gives_the_logits_of_the_tokens_built_here():
         worker.close()
 
 
+def test_the_worker_runs_this_code_whatever_package_its_working_directory_holds(
+        tmp_path, monkeypatch):
+    """A run from another checkout's folder: ``python -m`` in the child would import that
+    checkout's kigras_sumo, and its jobs would not be this code's."""
+    other = tmp_path / "kigras_sumo"
+    other.mkdir()
+    (other / "__init__.py").write_text("raise ImportError('the other checkout')\n")
+    monkeypatch.chdir(tmp_path)
+    model, ts = tiny_model(), random_tokens(2, 0)
+    worker = ModelWorker(model, capacity=4)
+    try:
+        worker.submit(ts, np.array([1, 2]), np.array([0, 1]))
+        want = here_logits(model, TemporalCache(model, 4), ts, np.array([1, 2]), np.arange(2))
+        assert torch.equal(worker.collect(), want)
+    finally:
+        worker.close()
+
+
 def test_jobs_are_answered_in_order_and_a_failed_job_leaves_the_worker_running(worker):
     a, b = random_tokens(2, 1), random_tokens(1, 2)
     worker.submit(a, np.array([1, 2]), np.array([0, 1]))
