@@ -25,6 +25,8 @@ import socket
 import subprocess
 import sys
 import threading
+import time
+from collections import Counter
 from dataclasses import dataclass, fields
 from multiprocessing.connection import Connection
 from pathlib import Path
@@ -89,10 +91,12 @@ class ModelWorker:
     cache of ``capacity`` slots and ``static``, the network's map (for jobs of token
     inputs), running torch on ``threads`` threads. :meth:`submit` (a decision step's
     logits), :meth:`submit_view` (the guard's view) and :meth:`submit_look` (the guard's
-    first look) hand it a job and return
-    once it has the bytes; :meth:`collect` waits for the oldest job's answer. Jobs run one
-    after another, in order. :meth:`close` (or the parent's exit: the child reads the end
-    of its socket) ends it."""
+    first look) hand it a job and return once it has the bytes (a job that does not fit
+    the socket's buffer waits for the child to finish the one before); :meth:`collect`
+    waits for the oldest job's answer. Jobs run one after another, in order; ``busy_s``
+    adds up the child's time on the jobs collected, by kind ("logits", "view", "look",
+    "failed"). :meth:`close` (or the parent's exit: the child reads the end of its socket)
+    ends it."""
 
     def __init__(self, model, capacity: int, threads: int = 1,
                  static: StaticMap | None = None) -> None:
@@ -102,6 +106,7 @@ class ModelWorker:
         theirs.close()
         self._conn = Connection(ours.detach())
         self.pending = 0  # jobs submitted, not yet collected
+        self.busy_s: Counter = Counter()  # the child's time on the jobs collected, by kind
         state = {k: v.detach().cpu().numpy() for k, v in model.state_dict().items()}
         try:
             send_arrays(self._conn, (model.cfg.to_dict(), list(state), capacity, threads),
@@ -165,6 +170,7 @@ class ModelWorker:
         except (EOFError, OSError) as e:
             raise WorkerError(f"the model worker is gone (exit code {self._proc.poll()}): "
                               f"{e or 'pipe closed'}") from None
+        self.busy_s[status[1] if status[0] == "ok" else "failed"] += status[-1]
         if status[0] != "ok":
             raise WorkerError(f"the model worker failed a job: {status[0]}")
         if status[1] == "logits":
@@ -226,7 +232,9 @@ def _serve(conn) -> None:
             break
         if msg is None:
             break
-        answers.put(_answer(conn, msg, model, cache, static, kept))
+        start = time.perf_counter()  # (its header read: from then on the job is its work)
+        status, arrays = _answer(conn, msg, model, cache, static, kept)
+        answers.put(((*status, time.perf_counter() - start), arrays))
     answers.put(None)
     sender.join()
 
@@ -242,7 +250,7 @@ def _send_answers(conn, answers: queue.Queue) -> None:
 
 def _answer(conn, msg, model, cache, static, kept: dict) -> tuple[tuple, list[np.ndarray]]:
     """One job (its header ``msg`` already read): (("ok", kind, …), arrays), or the
-    error."""
+    error (its one-line text); the caller adds the time it took."""
     header, arrays = recv_arrays(conn, msg)
     try:
         if header[0] == "look":

@@ -110,6 +110,7 @@ def test_jobs_are_answered_in_order_and_a_failed_job_leaves_the_worker_running(w
     with pytest.raises(WorkerError, match="failed a job"):
         worker.collect()
     assert worker.collect().shape == (1, 3969) and worker.alive
+    assert set(worker.busy_s) == {"logits", "failed"} and worker.busy_s["logits"] > 0
 
 
 def test_a_job_sent_while_the_last_answer_is_on_its_way_does_not_lock_both_processes(worker):

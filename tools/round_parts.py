@@ -19,10 +19,13 @@ misreads this process (its threads trade the GIL; ``libsumo.simulationStep`` hol
 time it from inside, as here.
 
 ``--ahead``: the model a round ahead in its worker process (``run --ahead``); the parts
-then include the worker's ``submit`` and the wait for its answer (``worker_wait``), and
-the next instant's predicted world (``next_world``); the tokens and the guard's view
-are built in the worker then (``build_tokens`` and ``with_far`` count only the
-fallback's).
+then include the sends to the worker (``worker_submit``: a job that does not fit the
+socket's buffer waits there for the worker to finish the job before it — mostly the job
+ahead, when its fusion outlasts SUMO's steps), the wait for its answers
+(``worker_wait``) and the next instant's predicted world (``next_world``);
+``build_tokens`` and ``with_far`` count this process's share of the guard's view; and
+``worker_busy_ms_per_round`` is the worker's own time a round by job (``logits``: the
+job ahead and the newcomers'; ``view``; ``look``).
 
 ``--capture F`` also saves the arguments of one guarded draw (``guarded_sample``: the
 token set, the logits, leaders, fence, the first look …; round ``--capture-round``) with
@@ -154,6 +157,8 @@ def main(argv: list[str] | None = None) -> int:
         totals: dict = defaultdict(float)
         ctl.step = timed(ctl.step, "listener", totals)
         undo = instrument(ctl, totals, args.capture, args.capture_round)
+        worker = getattr(ctl.decider, "worker", None)
+        busy = dict(worker.busy_s) if worker is not None else {}
         start = time.perf_counter()
         for _ in range(round(args.window / sim.simulation.getDeltaT())):
             sim.simulationStep()
@@ -161,10 +166,13 @@ def main(argv: list[str] | None = None) -> int:
         undo()
         del ctl.step
         listener, rounds, driven = totals.pop("listener"), round(args.window / 0.5), len(ctl.driven)
+        busy = {k: round(1e3 * (v - busy.get(k, 0.0)) / rounds, 1)
+                for k, v in (worker.busy_s.items() if worker is not None else ())}
     emit({"benchmark": "round_parts", "machine": machine(), "grid": args.grid,
           "driven_asked": args.driven, "driven_at_end": driven, "window_s": args.window,
           "real_time_factor": round(args.window / wall, 3), "threads": torch.get_num_threads(),
-          **summary(totals, wall, listener, rounds)}, args.out)
+          **summary(totals, wall, listener, rounds),
+          **({"worker_busy_ms_per_round": busy} if busy else {})}, args.out)
     return 0
 
 
