@@ -9,7 +9,7 @@ import pytest
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tools"))
 from guard_parts import best_ms  # noqa: E402
-from round_parts import capturing, summary, timed  # noqa: E402
+from round_parts import capturing, per_round, summary, timed  # noqa: E402
 
 
 def test_a_timed_function_adds_its_time_and_still_raises():
@@ -53,3 +53,8 @@ def test_the_floor_is_the_round_with_the_fusion_beside_the_first_look_for_free()
     assert out["round"] == 500.0 and out["sumo_and_rest"] == 175.0
     assert out["without_fusion"] == 425.0  # 3 s of fusion alone over 40 rounds
     assert out["real_time_without_fusion"] == pytest.approx(20.0 / 17.0, abs=1e-3)
+
+
+def test_the_workers_time_a_round_counts_only_the_window():
+    assert per_round({"logits": 1.0}, {"logits": 5.0, "look": 2.0}, 40) == {
+        "logits": 100.0, "look": 50.0}

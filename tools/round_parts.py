@@ -146,6 +146,12 @@ def floor(totals: dict, wall_s: float, listener_s: float, rounds: int) -> dict:
             "real_time_without_fusion": round(rounds * DT_MODEL / max(without, 1e-9), 3)}
 
 
+def per_round(before: dict, after: dict, rounds: int) -> dict:
+    """ms a round of each of ``after``'s running totals (s) since ``before``."""
+    return {k: round(1e3 * (v - before.get(k, 0.0)) / max(rounds, 1), 1)
+            for k, v in after.items()}
+
+
 def main(argv: list[str] | None = None) -> int:
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     add_city_args(p, 20.0)
@@ -166,8 +172,7 @@ def main(argv: list[str] | None = None) -> int:
         undo()
         del ctl.step
         listener, rounds, driven = totals.pop("listener"), round(args.window / 0.5), len(ctl.driven)
-        busy = {k: round(1e3 * (v - busy.get(k, 0.0)) / rounds, 1)
-                for k, v in (worker.busy_s.items() if worker is not None else ())}
+        busy = per_round(busy, dict(worker.busy_s), rounds) if worker is not None else {}
     emit({"benchmark": "round_parts", "machine": machine(), "grid": args.grid,
           "driven_asked": args.driven, "driven_at_end": driven, "window_s": args.window,
           "real_time_factor": round(args.window / wall, 3), "threads": torch.get_num_threads(),
