@@ -52,3 +52,22 @@ def test_the_worker_share_pairs_switch_the_module_setting_they_name():
         assert ahead.VIEW_SPLIT is True
     finally:
         ahead.LOOK_SHARE, ahead.VIEW_SPLIT = 0.45, True
+
+
+def test_the_thread_pairs_set_this_process_threads_and_pick_the_worker_they_name():
+    import torch
+
+    threads = torch.get_num_threads()
+    try:
+        choose(None, "main_threads", "one")
+        assert torch.get_num_threads() == 1
+        choose(None, "main_threads", "two")
+        assert torch.get_num_threads() == 2
+    finally:
+        torch.set_num_threads(threads)
+
+    class Controller:
+        decider = None
+    ctl, workers = Controller(), {"one": object(), "two": object()}
+    choose(ctl, "worker_threads", "two", workers)
+    assert ctl.decider is workers["two"]

@@ -1,6 +1,7 @@
 """Two ways of running a guarded decision round, paired in one simulation; prints JSON.
 
-    python tools/paired_rounds.py [--pair beside|chunk_order|against|ahead|look_share|view_split]
+    python tools/paired_rounds.py [--pair beside|chunk_order|against|ahead|look_share|view_split|
+                                         main_threads|worker_threads]
                                   [--rev REV] [--shares A,B] [--grid 10] [--driven 500]
                                   [--window 30] [--warmup 400] [--sublane 0.8] [--out F]
 
@@ -36,6 +37,10 @@ ways, ``A`` and ``B``, of the pair asked for:
 - ``view_split``: a round ahead, the guard's view built here and the worker's rows of it
   sent for its share of the first look (``here``: ``VIEW_SPLIT`` off) against the worker
   building and keeping its rows itself (``split``, the shipped way). The same draws.
+- ``main_threads``: a round ahead, this process's torch threads ``two`` (the shipped
+  default on two cores) against ``one``. The same draws.
+- ``worker_threads``: a round ahead, the worker on ``one`` torch thread (the shipped way)
+  against ``two``; each way its own worker and KV cache, as in ``ahead``.
 
 So one simulation serves both; each round is timed twice — its decision alone, and the
 whole round until the next decision (SUMO's steps and the controller's per-step work
@@ -68,7 +73,8 @@ from kigras_sumo.sumo.ahead import LOOK_SHARE, VIEW_SPLIT  # noqa: E402
 
 PAIRS = {"beside": ("sequential", "beside"), "chunk_order": ("agents", "tokens"),
          "against": ("rev", "tree"), "ahead": ("here", "ahead"),
-         "look_share": ("share_a", "share_b"), "view_split": ("here", "split")}
+         "look_share": ("share_a", "share_b"), "view_split": ("here", "split"),
+         "main_threads": ("two", "one"), "worker_threads": ("one", "two")}
 GUARD = {"first_look": controller.first_look, "guarded_sample": controller.guarded_sample}
 FUSION = {"chunks_in_order": chunks_in_order, "first_only": Block.first_only,
           "_packed": model_module._packed}
@@ -123,8 +129,10 @@ def choose(ctl, pair: str, mode: str, other: dict | None = None) -> None:
     the ``against`` pair's functions of the other commit, the ``ahead`` pair's deciders)."""
     if pair == "beside":
         controller.beside_map = beside_map if mode == "beside" else _sequential
-    elif pair == "ahead":
+    elif pair in ("ahead", "worker_threads"):
         ctl.decider = other[mode]
+    elif pair == "main_threads":
+        torch.set_num_threads(2 if mode == "two" else 1)
     elif pair == "look_share":
         ahead_module.LOOK_SHARE = other[mode]
     elif pair == "view_split":
@@ -158,15 +166,17 @@ def paired(sim, ctl, steps: int, pair: str = "beside", other: dict | None = None
         times[mode]["decide"].append(time.perf_counter() - now)
         state["k"] += 1
 
-    ctl._decide = timed
+    ctl._decide, threads = timed, torch.get_num_threads()
     try:
         for _ in range(steps):
             sim.simulationStep()
     finally:
         ctl._decide, controller.beside_map = decide, beside_map
-        if pair == "ahead":
-            ctl.decider = other["here"]
-            other["ahead"].close()
+        if pair in ("ahead", "worker_threads"):
+            first, second = PAIRS[pair]
+            ctl.decider = other[first]
+            other[second].close()
+        torch.set_num_threads(threads)
         ahead_module.LOOK_SHARE, ahead_module.VIEW_SPLIT = LOOK_SHARE, VIEW_SPLIT
         _use({**GUARD, **FUSION})
         ctl.model.__dict__.pop("encode_chunks", None)
@@ -203,7 +213,8 @@ def main(argv: list[str] | None = None) -> int:
         from other_tree import package_at
 
         other = _parts_of(package_at(args.rev))
-    args.ahead = args.ahead or args.pair in ("look_share", "view_split")
+    args.ahead = args.ahead or args.pair in ("look_share", "view_split", "main_threads",
+                                             "worker_threads")
     if args.pair == "look_share":
         other = dict(zip(PAIRS["look_share"], map(float, args.shares.split(",")), strict=True))
     with guarded_city(args) as (sim, ctl):
@@ -213,6 +224,12 @@ def main(argv: list[str] | None = None) -> int:
             other = {"here": ctl.decider,
                      "ahead": AheadModel(ctl.model, ctl.takeover.capacity, ctl.static,
                                          ctl.guard.far_view_m)}
+        if args.pair == "worker_threads":
+            from kigras_sumo.sumo.ahead import AheadModel
+
+            other = {"one": ctl.decider,
+                     "two": AheadModel(ctl.model, ctl.takeover.capacity, ctl.static,
+                                       ctl.guard.far_view_m, threads=2)}
         times = paired(sim, ctl, round(args.window / sim.simulation.getDeltaT()), args.pair,
                        other)
         driven = len(ctl.driven)

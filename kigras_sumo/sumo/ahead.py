@@ -129,10 +129,12 @@ class AheadModel:
     builds tokens — those of the next instant, and at the instant the guard's view, up to
     ``view_m`` m farther ahead — from their inputs and ``static``, the network's map).
     Where the worker fails, it is closed and every decision from then on is made here by
-    a :class:`HereModel` with an empty cache (``failure`` says why)."""
+    a :class:`HereModel` with an empty cache (``failure`` says why). ``threads``: the
+    worker's torch threads (one: on two cores a second thread beside SUMO's step made the
+    round 1.17× longer, ``tools/paired_rounds.py --pair worker_threads``)."""
 
     def __init__(self, model, capacity: int, static: StaticMap | None = None,
-                 view_m: float = 0.0) -> None:
+                 view_m: float = 0.0, threads: int = 1) -> None:
         self.model, self.capacity, self.static, self.view_m = model, capacity, static, view_m
         self.worker: ModelWorker | None = None
         self.here: HereModel | None = None
@@ -144,7 +146,7 @@ class AheadModel:
         self._early: dict[int, Any] = {}  # answers collected before they were wanted
         self._sent = 0  # jobs submitted so far (a job's number: its place in the order)
         try:
-            self.worker = ModelWorker(model, capacity, static=static)
+            self.worker = ModelWorker(model, capacity, threads, static)
         except (WorkerError, OSError) as e:  # no process to be had: decide here
             self._fail(f"the model worker did not start: {e}")
 
