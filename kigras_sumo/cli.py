@@ -258,8 +258,10 @@ def _add_run(sub: argparse._SubParsersAction) -> None:
                         "default the plugin holds them at their follow speed)")
     p.add_argument("--ahead", action="store_true",
                    help="compute each decision's model forward a round ahead, in a process "
-                        "of its own while SUMO steps (faster with many learned cars; the "
-                        "model then sees SUMO's vehicles 0.5 s ahead at constant velocity)")
+                        "of its own while SUMO steps (faster with many learned cars and a "
+                        "spare core; the model then sees SUMO's vehicles predicted 0.5 s on "
+                        "at constant velocity: in the arterial's queues it collided ~3x as "
+                        "often, see docs/benchmarks.md)")
     p.add_argument("--out", type=Path, default=Path("out/run_sumo"))
     p.set_defaults(run=_run_run)
 
