@@ -218,18 +218,14 @@ def main(argv: list[str] | None = None) -> int:
     if args.pair == "look_share":
         other = dict(zip(PAIRS["look_share"], map(float, args.shares.split(",")), strict=True))
     with guarded_city(args) as (sim, ctl):
-        if args.pair == "ahead":
+        if args.pair in ("ahead", "worker_threads"):  # the second way: a worker of its own
             from kigras_sumo.sumo.ahead import AheadModel
 
-            other = {"here": ctl.decider,
-                     "ahead": AheadModel(ctl.model, ctl.takeover.capacity, ctl.static,
-                                         ctl.guard.far_view_m)}
-        if args.pair == "worker_threads":
-            from kigras_sumo.sumo.ahead import AheadModel
-
-            other = {"one": ctl.decider,
-                     "two": AheadModel(ctl.model, ctl.takeover.capacity, ctl.static,
-                                       ctl.guard.far_view_m, threads=2)}
+            first, second = PAIRS[args.pair]
+            other = {first: ctl.decider,
+                     second: AheadModel(ctl.model, ctl.takeover.capacity, ctl.static,
+                                        ctl.guard.far_view_m,
+                                        threads=2 if args.pair == "worker_threads" else 1)}
         times = paired(sim, ctl, round(args.window / sim.simulation.getDeltaT()), args.pair,
                        other)
         driven = len(ctl.driven)
