@@ -1,7 +1,7 @@
 """What the guard saw and let through for some learned cars over a time window; JSON out.
 
     python tools/trace_guard.py freeway f0.1400[,f0.1401…] 1379 1384 [--seed 2] [--takeover 0.5]
-        [--sublane 0.8] [--out F]
+        [--sublane 0.8] [--ahead] [--out F]
 
 Runs the scenario like ``kigras-sumo run --guard`` (libsumo, the same seed and takeover:
 the same simulation as ``tools/trace_releases.py`` with those options) up to the
@@ -101,13 +101,13 @@ def _span(yaw: np.ndarray) -> list[float]:
 
 
 def trace_guard(scenario: str, vids: list[str], t0: float, t1: float, seed: int,
-                takeover: float, sublane: float) -> list[dict]:
+                takeover: float, sublane: float, ahead: bool = False) -> list[dict]:
     import kigras_sumo.joint_guard as joint_guard
     import kigras_sumo.sumo.controller as controller
     from kigras_sumo.guard import GuardConfig, guard_logits, take_rows
 
     sim = start_scenario(scenario, seed, sublane)
-    ctl = controller.attach(sim, guard=GuardConfig(), fraction=takeover, seed=seed)
+    ctl = controller.attach(sim, guard=GuardConfig(), fraction=takeover, seed=seed, ahead=ahead)
     rows, plain, plain_look = [], controller.guarded_sample, joint_guard.second_look
     now: dict[int, dict] = {}  # batch row → this decision's record, for the second look
 
@@ -174,15 +174,17 @@ def main() -> int:
     ap.add_argument("--seed", type=int, default=0)
     ap.add_argument("--takeover", type=float, default=0.5)
     ap.add_argument("--sublane", type=float, default=0.8, metavar="M")
+    ap.add_argument("--ahead", action="store_true",
+                    help="the model a round ahead in its worker, as `kigras-sumo run --ahead`")
     ap.add_argument("--out", type=Path)
     args = ap.parse_args()
     if not args.start < args.end:
         ap.error("the window's start must be before its end")
     rows = trace_guard(args.scenario, args.vehicles.split(","), args.start, args.end, args.seed,
-                       args.takeover, args.sublane)
+                       args.takeover, args.sublane, args.ahead)
     emit({"tool": "trace_guard", "machine": machine(), "scenario": args.scenario,
           "vehicles": args.vehicles.split(","), "window_s": [args.start, args.end],
-          "seed": args.seed,
+          "seed": args.seed, "ahead": args.ahead,
           "decisions": rows}, args.out)
     return 0
 

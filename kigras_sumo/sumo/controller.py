@@ -38,7 +38,7 @@ from kigras_sumo.sampling import SamplingConfig, sample
 from kigras_sumo.sumo.ahead import AheadModel, HereModel, next_world
 from kigras_sumo.sumo.guard_inputs import carriageway_fence, sumo_leaders
 from kigras_sumo.sumo.handback import hand_back, release_cause, retry_routes
-from kigras_sumo.sumo.handoff import conflict_ahead, handoff_distance, may_take_over
+from kigras_sumo.sumo.handoff import conflict_ahead, handed_on, handoff_distance, may_take_over
 from kigras_sumo.sumo.listener import add_listener
 from kigras_sumo.sumo.shadow import follow_caps, hold_caps, reaching_sides
 from kigras_sumo.sumo.takeover import Counters, Driven, Fleet, TakeoverConfig
@@ -73,7 +73,8 @@ class KigrasController:
         self.driven: dict[str, Driven] = {}
         self.fleet = Fleet(takeover.capacity)  # their states and actions, by slot
         self.history: dict[str, list[np.ndarray]] = {}
-        self.paused: dict[str, str] = {}  # handed to SUMO at a junction → route's last edge
+        self.paused: dict[str, tuple[str, str | None]] = {}  # handed to SUMO at a junction →
+        # its route's last edge, the edge it is not taken back on (handoff.handed_on)
         self._reroutes: dict[str, list] = {}  # released, route to restore: [route, tries]
         self._need = round(takeover.history_s / DT_MODEL) + 1  # history samples to take over
         self.selected: dict[str, bool] = {}
@@ -210,11 +211,11 @@ class KigrasController:
 
     def _may_take(self, vid: str, speed: float) -> bool:
         """Whether a candidate with enough history may be taken over now: always, or with
-        SUMO driving the junctions, far enough from the next conflict and with its
-        history behind the last one."""
+        SUMO driving the junctions, as :func:`~kigras_sumo.sumo.handoff.may_take_over`
+        says (off the edge it was handed over on, on its lane's centre, …)."""
         return (self.takeover.junctions != "sumo"
                 or may_take_over(self.sim, vid, speed, self._handoff, self.takeover.fork_m,
-                                 self.takeover.history_s))
+                                 self.takeover.history_s, self.paused.get(vid, (None, None))[1]))
 
     # -- deciding and moving -----------------------------------------------------------
     def _advance(self, live, index: dict[str, int], now: float, dt: float) -> None:
@@ -326,20 +327,21 @@ class KigrasController:
             elif self.takeover.junctions == "sumo" and conflict_ahead(
                     self.sim, vid, car.route_step, self._handoff, lane,
                     self.takeover.fork_m) < handoff_distance(float(car.state[3])):
-                self.hand_off(vid)
+                self.hand_off(vid, handed_on(self._handoff, lane, car.route_step))
 
     def _paused_checks(self, present: set[str]) -> None:
         """Vehicles SUMO drives through a junction: gone (arrived or removed), or on their
         route's last edge — a finished trip, as a driven one's release there."""
-        for vid, last in list(self.paused.items()):
+        for vid, (last, _) in list(self.paused.items()):
             if vid not in present or self.sim.vehicle.getRoadID(vid) == last:
                 del self.paused[vid]
                 self.history.pop(vid, None)
                 self.selected[vid] = False
                 self.counters.releases["route_end" if vid in present else "vanished"] += 1
 
-    def hand_off(self, vid: str) -> None:
-        """Hand ``vid`` to SUMO for a junction crossing, to be taken over behind it."""
+    def hand_off(self, vid: str, edge: str | None = None) -> None:
+        """Hand ``vid`` to SUMO for a junction crossing, to be taken over behind it (not on
+        ``edge``)."""
         car = self.driven[vid]
         hand_back(self.sim, vid, car, "junction", self._reroutes)
         try:
@@ -347,7 +349,7 @@ class KigrasController:
         except Exception:  # noqa: BLE001 - the vehicle may be gone already
             pass
         self.free.append(self.driven.pop(vid).slot)
-        self.paused[vid] = car.route[-1]
+        self.paused[vid] = (car.route[-1], edge)
         self.history[vid] = []
         self.counters.handoffs += 1
 

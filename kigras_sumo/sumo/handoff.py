@@ -9,7 +9,8 @@ standing on crosswalks, 10–79 % of learned trips completed. With ``junctions="
 every junction link that has foes, and as soon as it is on a lane that does not lead on
 along its route (the model knows the route by edges, not by lanes: SUMO's strategic lane
 changing takes it to a lane that does), and taken over again once it has ``history_s`` of
-SUMO-driven history and the next conflict is far enough ahead.
+SUMO-driven history, the next conflict is far enough ahead, it has left the edge it was
+handed over on for a conflict, and SUMO has it on its lane's centre (:func:`may_take_over`).
 
 A *fork* — the end of a route edge where some lanes do not lead to the route's next edge,
 like the freeway's diverge at C — is a conflict too, ``fork_m`` before it: there the cars
@@ -29,6 +30,7 @@ from kigras_sumo.sumo.world import lane_end, leads_to_edges
 HANDOFF_M = 15.0  # hand over this far before a conflict …
 HANDOFF_S = 3.0  # … plus this many seconds of driving at the current speed
 RETAKE_MARGIN_M = 10.0  # take over again only this much farther from the next conflict
+RETAKE_LATERAL_M = 0.3  # … and SUMO's car at most this far (m) off its lane's centre
 FORK_M = 100.0  # a fork counts as a conflict this far before the end of its edge
 JUNCTION_MODES = ("sumo", "kigras")
 
@@ -103,20 +105,40 @@ def route_step_of(sim, vid: str) -> tuple[str, str] | None:
 
 
 def may_take_over(sim, vid: str, speed: float, caches: dict, fork_m: float = FORK_M,
-                  history_s: float = 0.0) -> bool:
-    """Whether a SUMO-driven ``vid`` at ``speed`` (m/s) is far enough from the next
-    conflict to be taken over (not inside a junction, RETAKE_MARGIN_M beyond the handoff
-    distance; ``fork_m`` as :func:`conflict_ahead`'s) and its last ``history_s`` of driving
-    lie on its lane (front bumper ≥ speed · history_s along it): behind a junction, not
-    while it still turns out of it. The history's last interval fills the model's
-    U-embedding, and a car taken over at the junction's exit went on turning (measured on
-    the arterial: 7 of 8 collisions of an hour in the first 10 m behind a junction, two
-    cars that had turned in from both sides side by side, one of them drifting on across
-    the lane line; ``docs/benchmarks.md``, ninth session)."""
+                  history_s: float = 0.0, handed_on: str | None = None) -> bool:
+    """Whether a SUMO-driven ``vid`` at ``speed`` (m/s) may be taken over: not inside a
+    junction, RETAKE_MARGIN_M beyond the handoff distance from the next conflict
+    (``fork_m`` as :func:`conflict_ahead`'s), no longer on ``handed_on`` (the edge it was
+    handed over on for a conflict: :func:`handed_on`), within RETAKE_LATERAL_M of its
+    lane's centre, and its last ``history_s`` of driving on its lane (front bumper ≥
+    speed · history_s along it): behind a junction, not while it still turns out of it.
+
+    The history's last interval fills the model's U-embedding, and a car taken over at the
+    junction's exit went on turning (measured on the arterial: 7 of 8 collisions of an
+    hour in the first 10 m behind a junction, two cars that had turned in from both sides
+    side by side, one of them drifting on across the lane line; ``docs/benchmarks.md``,
+    ninth session). The other two conditions: the handoff distance shrinks with the speed,
+    and a car SUMO slowed in the queue before the junction was taken back 35 m before it,
+    where SUMO had moved it to the carriageway's edge for its turn; and one SUMO had
+    moved into the next lane was taken back as its centre crossed the lane line, 1–1.5 m
+    off its new lane's centre, and the model kept it there, straddling the line in queues
+    (traced, arterial, ``--ahead``, twenty-eighth session)."""
+    road = sim.vehicle.getRoadID(vid)
+    if road == handed_on or abs(sim.vehicle.getLateralLanePosition(vid)) > RETAKE_LATERAL_M:
+        return False
     if sim.vehicle.getLanePosition(vid) < speed * history_s:
         return False
     dist = conflict_ahead(sim, vid, route_step_of(sim, vid), caches, fork_m=fork_m)
     return dist > handoff_distance(speed) + RETAKE_MARGIN_M
+
+
+def handed_on(caches: dict, lane: str, route_step: tuple[str, str] | None) -> str | None:
+    """The edge of ``lane`` where a car is handed over on it for a conflict or a fork ahead
+    (:func:`conflict_ahead` with these ``caches`` has read what ends it): it is not taken
+    back on that edge. None where the lane does not lead on along the route: SUMO changes
+    it to one that does, and the model may take it back there."""
+    kind = caches.get("ends", {}).get((lane, route_step), (None,))[0]
+    return None if kind == "wrong_lane" else lane.rsplit("_", 1)[0]
 
 
 def _has_foes(sim, via: str, caches: dict) -> bool:
