@@ -6,7 +6,14 @@ from sumo_helpers import fixed_policy, sumo_on
 
 from kigras_sumo.guard import GuardConfig
 from kigras_sumo.sampling import SamplingConfig
-from kigras_sumo.sumo.handoff import FORK_M, conflict_ahead, handoff_distance, may_take_over
+from kigras_sumo.sumo.handoff import (
+    FORK_M,
+    RETAKE_LATERAL_M,
+    conflict_ahead,
+    handed_on,
+    handoff_distance,
+    may_take_over,
+)
 
 GREEDY = SamplingConfig(mode="greedy")
 
@@ -137,3 +144,53 @@ def test_with_junctions_kigras_the_model_drives_through():
                 break
         assert ctl.counters.handoffs == 0 and ctl.counters.takeovers == 1 and inside > 0
         assert dict(ctl.counters.releases) == {"route_end": 1}
+
+
+def test_a_car_is_taken_over_only_on_its_lanes_centre_and_off_the_edge_it_was_handed_on():
+    with sumo_on("grid3x3", "--lateral-resolution", "0.8") as (sim, _):
+        sim.route.add("r", ["A0B0", "B0C0"])
+        sim.vehicle.add("centre", "r", departPos="20", departSpeed="0", departLane="0")
+        sim.vehicle.add("aside", "r", departPos="60", departSpeed="0", departLane="0")
+        sim.simulationStep()
+        (x0, y0), (x1, y1) = sim.lane.getShape("A0B0_0")[:2]
+        left = np.array([y0 - y1, x1 - x0]) / np.hypot(x1 - x0, y1 - y0)
+        x, y = np.array(sim.vehicle.getPosition("aside")) + 0.6 * left
+        sim.vehicle.moveToXY("aside", "", -1, x, y, sim.vehicle.getAngle("aside"), keepRoute=2)
+        sim.simulationStep()  # (as in a lane change's middle)
+        assert abs(sim.vehicle.getLateralLanePosition("aside")) > RETAKE_LATERAL_M
+        assert may_take_over(sim, "centre", 0.0, {})
+        assert not may_take_over(sim, "aside", 0.0, {})
+        assert not may_take_over(sim, "centre", 0.0, {}, handed_on="A0B0")
+        caches: dict = {}
+        lane = sim.vehicle.getLaneID("centre")
+        conflict_ahead(sim, "centre", ("A0B0", "B0C0"), caches)  # (reads what ends the lane)
+        assert handed_on(caches, lane, ("A0B0", "B0C0")) == "A0B0"
+
+
+def test_a_car_handed_over_and_slowed_before_a_junction_stays_with_sumo_to_it():
+    # the handoff distance shrinks with the speed: a car SUMO brakes behind a queue was
+    # taken back 34 m before the junction, at 3 m/s (traced on the arterial, twenty-eighth
+    # session; this test took it back so too)
+    from kigras_sumo.sumo.controller import attach
+
+    with sumo_on("grid3x3") as (sim, controllers):
+        sim.route.add("r", ["A0B0", "B0C0", "C0C1"])
+        end = sim.lane.getLength("A0B0_0")
+        for lane in (0, 1):  # the queue's tail in both lanes, 25 m before B0
+            sim.vehicle.add(f"queue{lane}", "r", departPos=str(end - 25.0), departSpeed="0",
+                            departLane=str(lane))
+            sim.vehicle.setSpeed(f"queue{lane}", 0.0)
+        sim.vehicle.add("car", "r", departPos="5", departSpeed="12", departLane="0")
+        ctl = attach(sim, _cruise(), ids="car", guard=GuardConfig(), sampling=GREEDY)
+        controllers.append(ctl)
+        handed, retaken = None, 0
+        for _ in range(250):
+            paused = "car" in ctl.paused
+            sim.simulationStep()
+            if handed is None and paused:
+                handed = (sim.vehicle.getRoadID("car"), sim.vehicle.getSpeed("car"))
+            retaken += paused and "car" in ctl.driven
+        assert handed[0] == "A0B0" and handed[1] > 10.0 and ctl.counters.handoffs == 1
+        left = end - sim.vehicle.getLanePosition("car")
+        assert sim.vehicle.getSpeed("car") < 0.1 and left > handoff_distance(0.0) + 10.0
+        assert retaken == 0 and "car" in ctl.paused  # (the old rule: taken back here)

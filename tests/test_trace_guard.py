@@ -30,3 +30,9 @@ def test_trace_guard_records_a_driven_cars_decisions():
     rows = trace_guard("intersection", [vid], t, t + 1.5, 0, 0.5, 0.8)
     assert len(rows) >= 2 and all(r["vid"] == vid for r in rows)
     assert all("open" in r and "action" in r and "looked" in r for r in rows)
+
+
+def test_trace_guard_records_them_with_the_model_a_round_ahead():
+    vid, t = _first_driven("intersection", 0)
+    rows = trace_guard("intersection", [vid], t, t + 1.5, 0, 0.5, 0.8, ahead=True)
+    assert len(rows) >= 2 and all("open" in r and "action" in r for r in rows)
