@@ -161,6 +161,15 @@ def test_a_car_is_taken_over_only_on_its_lanes_centre_and_off_the_edge_it_was_ha
         assert may_take_over(sim, "centre", 0.0, {})
         assert not may_take_over(sim, "aside", 0.0, {})
         assert not may_take_over(sim, "centre", 0.0, {}, handed_on="A0B0")
+        sim.vehicle.add("van", "r", departPos="100", departSpeed="0", departLane="0")
+        sim.vehicle.setWidth("van", 2.5)  # (3.2-m lanes: 0.35 m each side when centred)
+        sim.simulationStep()
+        assert may_take_over(sim, "van", 0.0, {})
+        x, y = np.array(sim.vehicle.getPosition("van")) + 0.25 * left
+        sim.vehicle.moveToXY("van", "", -1, x, y, sim.vehicle.getAngle("van"), keepRoute=2)
+        sim.simulationStep()  # 0.25 m off: 0.10 m from the lane's edge, inside the fence's margin
+        assert abs(sim.vehicle.getLateralLanePosition("van")) < RETAKE_LATERAL_M
+        assert not may_take_over(sim, "van", 0.0, {})
         caches: dict = {}
         lane = sim.vehicle.getLaneID("centre")
         conflict_ahead(sim, "centre", ("A0B0", "B0C0"), caches)  # (reads what ends the lane)

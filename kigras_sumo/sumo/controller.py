@@ -94,7 +94,8 @@ class KigrasController:
         self._lane_width: dict[str, float] = {}  # lane → its width (m), read once
         self._links: dict = {}  # junction connections and their foes, read once
         self._leads_to: dict = {}  # lane → the edges it leads to, read once
-        self._handoff: dict = {"leads_to": self._leads_to, "links": self._links}
+        self._handoff: dict = {"leads_to": self._leads_to, "links": self._links,
+                               "lane_width": self._lane_width}
         self._carriage: dict = {}  # lane, vehicle class → the carriageway around it
         self._lane_row = {lane: i for i, lane in enumerate(net.roadmap.lane_ids)}
 

@@ -24,13 +24,15 @@ from __future__ import annotations
 
 import numpy as np
 
+from kigras_sumo.lane_fence import FENCE_MARGIN_M
 from kigras_sumo.sumo.right_of_way import internal_chain, internal_foes
 from kigras_sumo.sumo.world import lane_end, leads_to_edges
 
 HANDOFF_M = 15.0  # hand over this far before a conflict …
 HANDOFF_S = 3.0  # … plus this many seconds of driving at the current speed
 RETAKE_MARGIN_M = 10.0  # take over again only this much farther from the next conflict
-RETAKE_LATERAL_M = 0.3  # … and SUMO's car at most this far (m) off its lane's centre
+RETAKE_LATERAL_M = 0.3  # … and SUMO's car at most this far (m) off its lane's centre, its
+# box's sides at least the lane fence's margin inside the lane's edges (:func:`centred`)
 FORK_M = 100.0  # a fork counts as a conflict this far before the end of its edge
 JUNCTION_MODES = ("sumo", "kigras")
 
@@ -109,8 +111,8 @@ def may_take_over(sim, vid: str, speed: float, caches: dict, fork_m: float = FOR
     """Whether a SUMO-driven ``vid`` at ``speed`` (m/s) may be taken over: not inside a
     junction, RETAKE_MARGIN_M beyond the handoff distance from the next conflict
     (``fork_m`` as :func:`conflict_ahead`'s), no longer on ``handed_on`` (the edge it was
-    handed over on for a conflict: :func:`handed_on`), within RETAKE_LATERAL_M of its
-    lane's centre, and its last ``history_s`` of driving on its lane (front bumper ≥
+    handed over on for a conflict: :func:`handed_on`), :func:`centred` on its lane, and
+    its last ``history_s`` of driving on its lane (front bumper ≥
     speed · history_s along it): behind a junction, not while it still turns out of it.
 
     The history's last interval fills the model's U-embedding, and a car taken over at the
@@ -123,13 +125,28 @@ def may_take_over(sim, vid: str, speed: float, caches: dict, fork_m: float = FOR
     moved into the next lane was taken back as its centre crossed the lane line, 1–1.5 m
     off its new lane's centre, and the model kept it there, straddling the line in queues
     (traced, arterial, ``--ahead``, twenty-eighth session)."""
-    road = sim.vehicle.getRoadID(vid)
-    if road == handed_on or abs(sim.vehicle.getLateralLanePosition(vid)) > RETAKE_LATERAL_M:
+    if sim.vehicle.getRoadID(vid) == handed_on or not centred(sim, vid, caches):
         return False
     if sim.vehicle.getLanePosition(vid) < speed * history_s:
         return False
     dist = conflict_ahead(sim, vid, route_step_of(sim, vid), caches, fork_m=fork_m)
     return dist > handoff_distance(speed) + RETAKE_MARGIN_M
+
+
+def centred(sim, vid: str, caches: dict) -> bool:
+    """Whether SUMO has ``vid`` within RETAKE_LATERAL_M of its lane's centre and its box's
+    sides FENCE_MARGIN_M or more inside the lane's edges (a box wider than that: on the
+    centre). Traced at the intersection: a van 2.5 m wide taken over 0.25 m off the centre
+    of a 3.2-m lane had 0.10 m to the carriageway's edge; the fence then left only hard
+    turns away from it, into the next lane and the car there (``caches``: the caller's,
+    lane widths kept in it)."""
+    lane = sim.vehicle.getLaneID(vid)
+    widths = caches.setdefault("lane_width", {})
+    if lane not in widths:
+        widths[lane] = sim.lane.getWidth(lane)
+    slack = 0.5 * (widths[lane] - sim.vehicle.getWidth(vid)) - FENCE_MARGIN_M
+    return (abs(sim.vehicle.getLateralLanePosition(vid))
+            <= min(RETAKE_LATERAL_M, max(slack, 0.0)) + 1e-6)
 
 
 def handed_on(caches: dict, lane: str, route_step: tuple[str, str] | None) -> str | None:
