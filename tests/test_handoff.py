@@ -146,7 +146,7 @@ def test_with_junctions_kigras_the_model_drives_through():
         assert dict(ctl.counters.releases) == {"route_end": 1}
 
 
-def test_a_car_is_taken_over_only_on_its_lanes_centre_and_off_the_edge_it_was_handed_on():
+def test_a_car_is_taken_over_only_settled_on_its_lane_and_off_the_edge_it_was_handed_on():
     with sumo_on("grid3x3", "--lateral-resolution", "0.8") as (sim, _):
         sim.route.add("r", ["A0B0", "B0C0"])
         sim.vehicle.add("centre", "r", departPos="20", departSpeed="0", departLane="0")
@@ -170,6 +170,15 @@ def test_a_car_is_taken_over_only_on_its_lanes_centre_and_off_the_edge_it_was_ha
         sim.simulationStep()  # 0.25 m off: 0.10 m from the lane's edge, inside the fence's margin
         assert abs(sim.vehicle.getLateralLanePosition("van")) < RETAKE_LATERAL_M
         assert not may_take_over(sim, "van", 0.0, {})
+        sim.vehicle.add("turned", "r", departPos="140", departSpeed="0", departLane="0")
+        sim.simulationStep()
+        assert may_take_over(sim, "turned", 0.0, {})
+        x, y = sim.vehicle.getPosition("turned")
+        sim.vehicle.moveToXY("turned", "", -1, x, y, sim.vehicle.getAngle("turned") - 10.0,
+                             keepRoute=2)  # on its lane's centre, 10° to it (a turn's end)
+        sim.simulationStep()
+        assert abs(sim.vehicle.getLateralLanePosition("turned")) < 0.05
+        assert not may_take_over(sim, "turned", 0.0, {})
         caches: dict = {}
         lane = sim.vehicle.getLaneID("centre")
         conflict_ahead(sim, "centre", ("A0B0", "B0C0"), caches)  # (reads what ends the lane)

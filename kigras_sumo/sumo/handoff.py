@@ -22,6 +22,8 @@ of the diverge; ``docs/benchmarks.md``, ninth session).
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
 from kigras_sumo.lane_fence import FENCE_MARGIN_M
@@ -32,7 +34,8 @@ HANDOFF_M = 15.0  # hand over this far before a conflict …
 HANDOFF_S = 3.0  # … plus this many seconds of driving at the current speed
 RETAKE_MARGIN_M = 10.0  # take over again only this much farther from the next conflict
 RETAKE_LATERAL_M = 0.3  # … and SUMO's car at most this far (m) off its lane's centre, its
-# box's sides at least the lane fence's margin inside the lane's edges (:func:`centred`)
+# box's sides at least the lane fence's margin inside the lane's edges (:func:`centred`) …
+RETAKE_HEADING_DEG = 3.0  # … turned at most this much from its lane
 FORK_M = 100.0  # a fork counts as a conflict this far before the end of its edge
 JUNCTION_MODES = ("sumo", "kigras")
 
@@ -134,19 +137,27 @@ def may_take_over(sim, vid: str, speed: float, caches: dict, fork_m: float = FOR
 
 
 def centred(sim, vid: str, caches: dict) -> bool:
-    """Whether SUMO has ``vid`` within RETAKE_LATERAL_M of its lane's centre and its box's
-    sides FENCE_MARGIN_M or more inside the lane's edges (a box wider than that: on the
-    centre). Traced at the intersection: a van 2.5 m wide taken over 0.25 m off the centre
-    of a 3.2-m lane had 0.10 m to the carriageway's edge; the fence then left only hard
-    turns away from it, into the next lane and the car there (``caches``: the caller's,
-    lane widths kept in it)."""
+    """Whether SUMO has ``vid`` settled on its lane: within RETAKE_LATERAL_M of its centre,
+    its box's sides FENCE_MARGIN_M or more inside the lane's edges (a box wider than that:
+    on the centre), and turned at most RETAKE_HEADING_DEG from the lane where its middle is
+    (a car's SUMO angle runs from its back to its front: on a bend, the lane's direction
+    there). Traced (twenty-eighth session): at the intersection a van 2.5 m wide taken over
+    0.25 m off the centre of a 3.2-m lane had 0.10 m to the carriageway's edge, and the
+    fence left only hard turns away from it, into the next lane and the car there; on the
+    arterial a car taken over 5 m behind a junction, still turned 15° from its lane from
+    the turn, held that heading into the next lane, in front of a SUMO car. ``caches``: the
+    caller's, lane widths kept in it."""
     lane = sim.vehicle.getLaneID(vid)
     widths = caches.setdefault("lane_width", {})
     if lane not in widths:
         widths[lane] = sim.lane.getWidth(lane)
     slack = 0.5 * (widths[lane] - sim.vehicle.getWidth(vid)) - FENCE_MARGIN_M
-    return (abs(sim.vehicle.getLateralLanePosition(vid))
-            <= min(RETAKE_LATERAL_M, max(slack, 0.0)) + 1e-6)
+    if (abs(sim.vehicle.getLateralLanePosition(vid))
+            > min(RETAKE_LATERAL_M, max(slack, 0.0)) + 1e-6):
+        return False
+    middle = max(sim.vehicle.getLanePosition(vid) - 0.5 * sim.vehicle.getLength(vid), 0.0)
+    turned = math.remainder(sim.vehicle.getAngle(vid) - sim.lane.getAngle(lane, middle), 360.0)
+    return abs(turned) <= RETAKE_HEADING_DEG
 
 
 def handed_on(caches: dict, lane: str, route_step: tuple[str, str] | None) -> str | None:
