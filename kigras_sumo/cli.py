@@ -260,8 +260,7 @@ def _add_run(sub: argparse._SubParsersAction) -> None:
                    help="compute each decision's model forward a round ahead, in a process "
                         "of its own while SUMO steps (faster with many learned cars and a "
                         "spare core; the model then sees SUMO's vehicles predicted 0.5 s on "
-                        "at constant velocity: in the arterial's queues it collided ~3x as "
-                        "often, see docs/benchmarks.md)")
+                        "at constant velocity; see docs/benchmarks.md for its hours)")
     p.add_argument("--out", type=Path, default=Path("out/run_sumo"))
     p.set_defaults(run=_run_run)
 
