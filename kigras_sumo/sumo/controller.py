@@ -213,7 +213,7 @@ class KigrasController:
     def _may_take(self, vid: str, speed: float) -> bool:
         """Whether a candidate with enough history may be taken over now: always, or with
         SUMO driving the junctions, as :func:`~kigras_sumo.sumo.handoff.may_take_over`
-        says (off the edge it was handed over on, on its lane's centre, …)."""
+        says (off the edge it was handed over on, settled on its lane, …)."""
         return (self.takeover.junctions != "sumo"
                 or may_take_over(self.sim, vid, speed, self._handoff, self.takeover.fork_m,
                                  self.takeover.history_s, self.paused.get(vid, (None, None))[1]))

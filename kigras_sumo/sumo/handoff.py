@@ -10,7 +10,7 @@ every junction link that has foes, and as soon as it is on a lane that does not 
 along its route (the model knows the route by edges, not by lanes: SUMO's strategic lane
 changing takes it to a lane that does), and taken over again once it has ``history_s`` of
 SUMO-driven history, the next conflict is far enough ahead, it has left the edge it was
-handed over on for a conflict, and SUMO has it on its lane's centre (:func:`may_take_over`).
+handed over on for a conflict, and SUMO has it settled on its lane (:func:`may_take_over`).
 
 A *fork* — the end of a route edge where some lanes do not lead to the route's next edge,
 like the freeway's diverge at C — is a conflict too, ``fork_m`` before it: there the cars
@@ -28,7 +28,7 @@ import numpy as np
 
 from kigras_sumo.lane_fence import FENCE_MARGIN_M
 from kigras_sumo.sumo.right_of_way import internal_chain, internal_foes
-from kigras_sumo.sumo.world import lane_end, leads_to_edges
+from kigras_sumo.sumo.world import lane_end, leads_to_edges, outside_lane
 
 HANDOFF_M = 15.0  # hand over this far before a conflict …
 HANDOFF_S = 3.0  # … plus this many seconds of driving at the current speed
@@ -122,18 +122,17 @@ def may_take_over(sim, vid: str, speed: float, caches: dict, fork_m: float = FOR
     junction's exit went on turning (measured on the arterial: 7 of 8 collisions of an
     hour in the first 10 m behind a junction, two cars that had turned in from both sides
     side by side, one of them drifting on across the lane line; ``docs/benchmarks.md``,
-    ninth session). The other two conditions: the handoff distance shrinks with the speed,
-    and a car SUMO slowed in the queue before the junction was taken back 35 m before it,
-    where SUMO had moved it to the carriageway's edge for its turn; and one SUMO had
-    moved into the next lane was taken back as its centre crossed the lane line, 1–1.5 m
-    off its new lane's centre, and the model kept it there, straddling the line in queues
-    (traced, arterial, ``--ahead``, twenty-eighth session)."""
-    if sim.vehicle.getRoadID(vid) == handed_on or not centred(sim, vid, caches):
-        return False
-    if sim.vehicle.getLanePosition(vid) < speed * history_s:
+    ninth session). The handoff edge and the lateral place: the handoff distance shrinks
+    with the speed, and a car SUMO slowed in the queue before the junction was taken back
+    35 m before it, where SUMO had moved it to the carriageway's edge for its turn; and one
+    SUMO had moved into the next lane was taken back as its centre crossed the lane line,
+    1–1.5 m off its new lane's centre, and the model kept it there, straddling the line in
+    queues (traced, arterial, ``--ahead``, twenty-eighth session)."""
+    if (sim.vehicle.getLanePosition(vid) < speed * history_s
+            or sim.vehicle.getRoadID(vid) == handed_on):
         return False
     dist = conflict_ahead(sim, vid, route_step_of(sim, vid), caches, fork_m=fork_m)
-    return dist > handoff_distance(speed) + RETAKE_MARGIN_M
+    return dist > handoff_distance(speed) + RETAKE_MARGIN_M and centred(sim, vid, caches)
 
 
 def centred(sim, vid: str, caches: dict) -> bool:
@@ -147,13 +146,11 @@ def centred(sim, vid: str, caches: dict) -> bool:
     arterial a car taken over 5 m behind a junction, still turned 15° from its lane from
     the turn, held that heading into the next lane, in front of a SUMO car. ``caches``: the
     caller's, lane widths kept in it."""
-    lane = sim.vehicle.getLaneID(vid)
+    lane, width = sim.vehicle.getLaneID(vid), sim.vehicle.getWidth(vid)
     widths = caches.setdefault("lane_width", {})
-    if lane not in widths:
-        widths[lane] = sim.lane.getWidth(lane)
-    slack = 0.5 * (widths[lane] - sim.vehicle.getWidth(vid)) - FENCE_MARGIN_M
-    if (abs(sim.vehicle.getLateralLanePosition(vid))
-            > min(RETAKE_LATERAL_M, max(slack, 0.0)) + 1e-6):
+    reach = outside_lane(sim, vid, lane, width, widths)  # (< 0: inside its lane's lines)
+    off = reach + 0.5 * (widths[lane] - width)  # |lateral place|
+    if off > RETAKE_LATERAL_M + 1e-6 or (reach > -FENCE_MARGIN_M + 1e-6 and off > 1e-6):
         return False
     middle = max(sim.vehicle.getLanePosition(vid) - 0.5 * sim.vehicle.getLength(vid), 0.0)
     turned = math.remainder(sim.vehicle.getAngle(vid) - sim.lane.getAngle(lane, middle), 360.0)
