@@ -128,14 +128,16 @@ def may_take_over(sim, vid: str, speed: float, caches: dict, fork_m: float = FOR
     SUMO had moved into the next lane was taken back as its centre crossed the lane line,
     1–1.5 m off its new lane's centre, and the model kept it there, straddling the line in
     queues (traced, arterial, ``--ahead``, twenty-eighth session)."""
-    if (sim.vehicle.getLanePosition(vid) < speed * history_s
-            or sim.vehicle.getRoadID(vid) == handed_on):
-        return False
-    dist = conflict_ahead(sim, vid, route_step_of(sim, vid), caches, fork_m=fork_m)
-    return dist > handoff_distance(speed) + RETAKE_MARGIN_M and centred(sim, vid, caches)
+    lane, pos = sim.vehicle.getLaneID(vid), sim.vehicle.getLanePosition(vid)
+    if not lane or pos < speed * history_s or lane.rsplit("_", 1)[0] == handed_on:
+        return False  # (no lane: teleporting; the lane's edge: internal ones too, as getRoadID)
+    dist = conflict_ahead(sim, vid, route_step_of(sim, vid), caches, lane, fork_m)
+    return (dist > handoff_distance(speed) + RETAKE_MARGIN_M
+            and centred(sim, vid, caches, lane, pos))
 
 
-def centred(sim, vid: str, caches: dict) -> bool:
+def centred(sim, vid: str, caches: dict, lane: str | None = None, pos: float | None = None
+            ) -> bool:
     """Whether SUMO has ``vid`` settled on its lane: within RETAKE_LATERAL_M of its centre,
     its box's sides FENCE_MARGIN_M or more inside the lane's edges (a box wider than that:
     on the centre), and turned at most RETAKE_HEADING_DEG from the lane where its middle is
@@ -145,14 +147,16 @@ def centred(sim, vid: str, caches: dict) -> bool:
     fence left only hard turns away from it, into the next lane and the car there; on the
     arterial a car taken over 5 m behind a junction, still turned 15° from its lane from
     the turn, held that heading into the next lane, in front of a SUMO car. ``caches``: the
-    caller's, lane widths kept in it."""
-    lane, width = sim.vehicle.getLaneID(vid), sim.vehicle.getWidth(vid)
+    caller's, lane widths kept in it; ``lane``, ``pos``: its lane and place on it if read."""
+    lane = sim.vehicle.getLaneID(vid) if lane is None else lane
+    pos = sim.vehicle.getLanePosition(vid) if pos is None else pos
+    width = sim.vehicle.getWidth(vid)
     widths = caches.setdefault("lane_width", {})
     reach = outside_lane(sim, vid, lane, width, widths)  # (< 0: inside its lane's lines)
     off = reach + 0.5 * (widths[lane] - width)  # |lateral place|
     if off > RETAKE_LATERAL_M + 1e-6 or (reach > -FENCE_MARGIN_M + 1e-6 and off > 1e-6):
         return False
-    middle = max(sim.vehicle.getLanePosition(vid) - 0.5 * sim.vehicle.getLength(vid), 0.0)
+    middle = max(pos - 0.5 * sim.vehicle.getLength(vid), 0.0)
     turned = math.remainder(sim.vehicle.getAngle(vid) - sim.lane.getAngle(lane, middle), 360.0)
     return abs(turned) <= RETAKE_HEADING_DEG
 
