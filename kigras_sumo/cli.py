@@ -10,6 +10,9 @@ from kigras_sumo.cli_study import add_study_commands, sampling_config
 from kigras_sumo.constants import LOG_SMOOTHING_S
 from kigras_sumo.errors import DataError
 
+SIMULATES = ("run", "demo", "compare")  # the commands that share the cores with SUMO: torch's
+# idle OpenMP threads sleep there (kigras_sumo.parallel.sleeping_omp_threads)
+
 
 def _add_actions(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser(
@@ -28,12 +31,11 @@ def _add_actions(sub: argparse._SubParsersAction) -> None:
 def _run_actions(args: argparse.Namespace) -> int:
     from dataclasses import replace
 
-    from tqdm import tqdm
-
     from kigras_sumo.data.commonroad import find_commonroad_files
     from kigras_sumo.data.labels import label_corpus, read_corpus, write_actions
     from kigras_sumo.inverse import InverseConfig
     from kigras_sumo.parallel import default_workers
+    from kigras_sumo.progress import progress_bar
 
     workers = args.workers or default_workers()
     config = InverseConfig()
@@ -45,9 +47,9 @@ def _run_actions(args: argparse.Namespace) -> int:
     if args.out.suffix != ".npz":
         raise DataError(args.out, "the actions file must end in .npz")
     files = find_commonroad_files(args.paths)
-    with tqdm(total=len(files), desc="read", unit="file") as bar:
+    with progress_bar(total=len(files), desc="read", unit="file") as bar:
         corpus = read_corpus(files, skip_bad=args.skip_bad, workers=workers, progress=bar.update)
-    with tqdm(total=corpus.tracks.num_agents, desc="label", unit="track") as bar:
+    with progress_bar(total=corpus.tracks.num_agents, desc="label", unit="track") as bar:
         labels, summary = label_corpus(corpus, config, workers=workers, progress=bar.update)
     npz, js = write_actions(args.out, corpus, labels, summary)
     _print_summary(summary, npz, js)
@@ -82,14 +84,13 @@ def _add_tokenize(sub: argparse._SubParsersAction) -> None:
 
 
 def _run_tokenize(args: argparse.Namespace) -> int:
-    from tqdm import tqdm
-
     from kigras_sumo.data.tokenize import find_sources, tokenize
     from kigras_sumo.parallel import default_workers
+    from kigras_sumo.progress import progress_bar
     from kigras_sumo.smoothing import SmoothConfig
 
     files = find_sources(args.paths)
-    with tqdm(total=len(files), desc="tokenize", unit="file") as bar:
+    with progress_bar(total=len(files), desc="tokenize", unit="file") as bar:
         summary = tokenize(files, args.out, args.workers or default_workers(),
                            progress=bar.update, smooth=SmoothConfig(args.smooth))
     print(f"\n{len(files)} sources ({summary['cached']} from cache) in {summary['seconds']:.1f} s")
@@ -123,10 +124,9 @@ def _add_record(sub: argparse._SubParsersAction) -> None:
 def _run_record(args: argparse.Namespace) -> int:
     import json
 
-    from tqdm import tqdm
-
     from kigras_sumo.atomic import atomic_write
     from kigras_sumo.parallel import default_workers
+    from kigras_sumo.progress import progress_bar
     from kigras_sumo.sumo.record import RecordConfig, network_of, record_many
 
     for cfg in args.configs:
@@ -135,7 +135,7 @@ def _run_record(args: argparse.Namespace) -> int:
                       car_following=args.car_following, sigma=args.sigma,
                       speed_dev=args.speed_dev)
     seeds = list(range(args.seeds))
-    with tqdm(total=len(args.configs) * len(seeds), desc="record", unit="run") as bar:
+    with progress_bar(total=len(args.configs) * len(seeds), desc="record", unit="run") as bar:
         rows = record_many(args.configs, seeds, args.out, rc, args.workers or default_workers(),
                            progress=bar.update)
     with atomic_write(args.out / "record.json", "w") as f:
@@ -266,9 +266,8 @@ def _add_run(sub: argparse._SubParsersAction) -> None:
 
 
 def _run_run(args: argparse.Namespace) -> int:
-    from tqdm import tqdm
-
     from kigras_sumo.load import load_model
+    from kigras_sumo.progress import progress_bar
     from kigras_sumo.sumo.controller import TakeoverConfig
     from kigras_sumo.sumo.record import network_of
     from kigras_sumo.sumo.run import SUBLANE_M, run
@@ -287,7 +286,7 @@ def _run_run(args: argparse.Namespace) -> int:
 
     sampling = sampling_config(args.top_p)
     model = load_model(args.model)
-    with tqdm(total=args.end, desc="simulate", unit="s",
+    with progress_bar(total=args.end, desc="simulate", unit="s",
               bar_format="{l_bar}{bar}| {n:.0f}/{total_fmt} s [{elapsed}<{remaining}]") as bar:
         def advance(dt: float) -> None:  # never past the total (float sums overshoot)
             bar.update(dt if bar.total is None else max(0.0, min(dt, bar.total - bar.n)))
@@ -376,6 +375,10 @@ def build_parser() -> argparse.ArgumentParser:
 def main(argv: list[str] | None = None) -> int:
     """Entry point; returns the exit status (errors in the input: one line, status 2)."""
     args = build_parser().parse_args(argv)
+    if args.command in SIMULATES:
+        from kigras_sumo.parallel import sleeping_omp_threads
+
+        sleeping_omp_threads()  # before torch is imported
     from kigras_sumo.allocator import retain_freed_memory
 
     retain_freed_memory()  # every command's large temporaries: faulted in once

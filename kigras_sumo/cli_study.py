@@ -49,11 +49,10 @@ def _add_evaluate(sub: argparse._SubParsersAction) -> None:
 
 
 def _run_evaluate(args: argparse.Namespace) -> int:
-    from tqdm import tqdm
-
     from kigras_sumo.data.tokenize import find_sources
     from kigras_sumo.evaluate import METHODS, evaluate
     from kigras_sumo.load import load_model
+    from kigras_sumo.progress import progress_bar
     from kigras_sumo.rollout import RolloutConfig
     methods = [m.strip() for m in args.methods.split(",") if m.strip()]
     bad = set(methods) - set(METHODS)
@@ -68,7 +67,7 @@ def _run_evaluate(args: argparse.Namespace) -> int:
                             history_smoothing_s=args.history_smoothing)
     except ValueError as e:
         raise DataError("--rollouts/--history-smoothing", str(e)) from None
-    with tqdm(total=len(files), desc="evaluate", unit="scene") as bar:
+    with progress_bar(total=len(files), desc="evaluate", unit="scene") as bar:
         result = evaluate(files, methods, model, cfg, args.out, progress=bar.update,
                           pictures=args.pictures, sumo_rollouts=args.sumo_rollouts)
     print()
@@ -97,17 +96,16 @@ def _add_carfollowing(sub: argparse._SubParsersAction) -> None:
 def _run_carfollowing(args: argparse.Namespace) -> int:
     import json
 
-    from tqdm import tqdm
-
     from kigras_sumo.atomic import atomic_write
     from kigras_sumo.carfollowing import compare, report
     from kigras_sumo.data.carfollowing import DEFAULT_PATH, read_pairs, split_pairs
     from kigras_sumo.load import load_model
     from kigras_sumo.plots import plot_gaps
+    from kigras_sumo.progress import progress_bar
 
     train, val = split_pairs(read_pairs(args.data or DEFAULT_PATH))
     model = None if args.no_kigras else load_model(args.model)
-    with tqdm(total=2 * len(val) if model else 0, desc="kigras", unit="pair") as bar:
+    with progress_bar(total=2 * len(val) if model else 0, desc="kigras", unit="pair") as bar:
         metrics, gaps = compare(model, train, val, args.rollouts, bar.update)
     args.out.mkdir(parents=True, exist_ok=True)
     with atomic_write(args.out / "metrics.json", "w") as f:
@@ -143,12 +141,12 @@ def _run_compare(args: argparse.Namespace) -> int:
     import json
 
     import numpy as np
-    from tqdm import tqdm
 
     from kigras_sumo import scenarios
     from kigras_sumo.atomic import atomic_write
     from kigras_sumo.parallel import default_workers
     from kigras_sumo.plots import plot_distributions
+    from kigras_sumo.progress import progress_bar
     from kigras_sumo.sumo.compare import DRIVERS, HIST_BINS, compare, report
     from kigras_sumo.sumo.record import network_of
 
@@ -161,7 +159,7 @@ def _run_compare(args: argparse.Namespace) -> int:
     if bad or args.seeds < 1:
         raise DataError("--drivers/--seeds", f"drivers from {sorted(DRIVERS)}, seeds ≥ 1")
     workers = args.workers or default_workers()
-    with tqdm(total=len(drivers) * args.seeds, desc="compare", unit="run") as bar:
+    with progress_bar(total=len(drivers) * args.seeds, desc="compare", unit="run") as bar:
         results = compare(cfg, drivers, args.seeds, args.end, args.out, args.model, workers,
                           bar.update)
     hists = {}

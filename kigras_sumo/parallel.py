@@ -18,6 +18,27 @@ _THREADS: dict[int, ThreadPoolExecutor] = {}  # by size, created on first use
 _BESIDE: list[ThreadPoolExecutor] = []  # beside_map()'s one worker, created on first use
 
 
+OMP_WAIT_POLICY = "PASSIVE"  # idle OpenMP threads sleep (see sleeping_omp_threads)
+
+
+def sleeping_omp_threads() -> bool:
+    """Let torch's idle OpenMP threads sleep instead of spinning: ``OMP_WAIT_POLICY=PASSIVE``
+    unless the environment sets a policy. OpenMP reads it once, when torch is imported, so
+    this sets nothing once torch is; True where the policy will be PASSIVE (as far as the
+    environment tells). For co-simulation, where SUMO's step, this process's threads and
+    ``--ahead``'s worker share the cores: a thread spinning after its last parallel
+    region takes a core from whatever else runs. On a 2-core machine with two other
+    simulations running, a guarded decision of 1 to 128 cars took 2.0–16× as long with
+    libgomp's default policy as with this one (256 cars 1.4×); on an idle machine the
+    same within the noise (500 cars, paired turns: ``tools/lockstep_env.py``;
+    docs/benchmarks.md, twenty-ninth session)."""
+    import sys
+
+    if "torch" not in sys.modules:
+        os.environ.setdefault("OMP_WAIT_POLICY", OMP_WAIT_POLICY)
+    return os.environ.get("OMP_WAIT_POLICY", "").upper() == OMP_WAIT_POLICY
+
+
 def _install(value: Any) -> None:
     global _SHARED
     _SHARED = value

@@ -66,3 +66,43 @@ def test_beside_map_on_one_thread_runs_in_order():
         assert parts == [0, 1, 2] and order == [0, 1, 2, "front"]
     finally:
         torch.set_num_threads(before)
+
+
+def _fresh(code: str, **env: str) -> str:
+    """``code``'s output in a new interpreter, OMP_WAIT_POLICY as ``env`` says (unset
+    where it does not)."""
+    import os
+    import subprocess
+    import sys
+
+    base = {k: v for k, v in os.environ.items() if k != "OMP_WAIT_POLICY"}
+    return subprocess.run([sys.executable, "-c", code], env={**base, **env}, check=True,
+                          capture_output=True, text=True).stdout.strip()
+
+
+LOOK = ("import os; from kigras_sumo.parallel import sleeping_omp_threads as s; "
+        "r = s(); print(r, os.environ.get('OMP_WAIT_POLICY'))")
+
+
+def test_sleeping_omp_threads_sets_passive_before_torch():
+    assert _fresh(LOOK) == "True PASSIVE"
+
+
+def test_sleeping_omp_threads_keeps_the_users_policy():
+    assert _fresh(LOOK, OMP_WAIT_POLICY="ACTIVE") == "False ACTIVE"
+    assert _fresh(LOOK, OMP_WAIT_POLICY="passive") == "True passive"
+
+
+def test_sleeping_omp_threads_is_too_late_once_torch_is_imported():
+    assert _fresh("import torch; " + LOOK) == "False None"
+
+
+def test_the_simulation_commands_set_it_and_training_does_not(tmp_path):
+    code = ("import os, sys; from kigras_sumo.cli import main\n"
+            "print(main(ARGS), os.environ.get('OMP_WAIT_POLICY'))")
+    missing = str(tmp_path / "missing")
+    run = _fresh(code.replace("ARGS", repr(["run", missing + ".sumocfg"])))
+    assert run.splitlines()[-1] == "2 PASSIVE"  # past the parser: a one-line error, status 2
+    train = _fresh(code.replace("ARGS", repr(["train", "--data", missing + ".npz", "--out",
+                                              missing, "--config", missing + ".toml"])))
+    assert train.splitlines()[-1] == "2 None"

@@ -26,7 +26,11 @@ import sys
 import time
 from pathlib import Path
 
-import numpy as np
+from kigras_sumo.parallel import sleeping_omp_threads  # noqa: E402
+
+sleeping_omp_threads()  # as kigras-sumo run does: before torch is imported
+
+import numpy as np  # noqa: E402
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from bench_kinematics import emit, machine  # noqa: E402

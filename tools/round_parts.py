@@ -41,7 +41,11 @@ import time
 from collections import defaultdict
 from pathlib import Path
 
-import torch
+from kigras_sumo.parallel import sleeping_omp_threads  # noqa: E402
+
+sleeping_omp_threads()  # as kigras-sumo run does: before torch is imported
+
+import torch  # noqa: E402
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from bench_kinematics import emit, machine  # noqa: E402
