@@ -287,7 +287,8 @@ def _run_run(args: argparse.Namespace) -> int:
     sampling = sampling_config(args.top_p)
     model = load_model(args.model)
     with progress_bar(total=args.end, desc="simulate", unit="s",
-              bar_format="{l_bar}{bar}| {n:.0f}/{total_fmt} s [{elapsed}<{remaining}]") as bar:
+                      bar_format="{l_bar}{bar}| {n:.0f}/{total_fmt} s [{elapsed}<{remaining}]"
+                      ) as bar:
         def advance(dt: float) -> None:  # never past the total (float sums overshoot)
             bar.update(dt if bar.total is None else max(0.0, min(dt, bar.total - bar.n)))
 

@@ -1,6 +1,6 @@
 """Progress bars of the command line: tqdm's, redrawn every 0.1 s on a terminal; where
 stderr is not one (a log file under ``nohup``, CI) one update every
-``LOG_INTERVAL_S`` instead — an hour's run wrote ~1 MB of redraws to its log before."""
+``LOG_INTERVAL_S`` instead — a freeway hour wrote ~280 kB of redraws to its log before."""
 
 from __future__ import annotations
 

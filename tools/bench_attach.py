@@ -26,7 +26,7 @@ import sys
 import time
 from pathlib import Path
 
-from kigras_sumo.parallel import sleeping_omp_threads  # noqa: E402
+from kigras_sumo.parallel import sleeping_omp_threads
 
 sleeping_omp_threads()  # as kigras-sumo run does: before torch is imported
 
