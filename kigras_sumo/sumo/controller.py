@@ -42,7 +42,7 @@ from kigras_sumo.sumo.handoff import conflict_ahead, handed_on, handoff_distance
 from kigras_sumo.sumo.listener import add_listener
 from kigras_sumo.sumo.shadow import follow_caps, hold_caps, reaching_sides
 from kigras_sumo.sumo.takeover import Counters, Driven, Fleet, TakeoverConfig
-from kigras_sumo.sumo.world import read_agents, read_signals, route_mask
+from kigras_sumo.sumo.world import edge_of, read_agents, read_signals, route_mask
 from kigras_sumo.tokens import StaticMap
 
 # How far (m) SUMO looks for a lane to put a moved vehicle on. moveToXY scores every lane
@@ -316,7 +316,7 @@ class KigrasController:
         caches = (self._lane_width, self._leads_to)
         for vid, car in list(self.driven.items()):
             lane = self.sim.vehicle.getLaneID(vid)
-            edge = lane.rsplit("_", 1)[0]  # getRoadID, internal edges too (":J0_0_0")
+            edge = edge_of(lane)
             try:  # on the rest of its route: where (no slice of the route every step)
                 car.route_index = car.route.index(edge, car.route_index)
             except ValueError:

@@ -28,7 +28,7 @@ import numpy as np
 
 from kigras_sumo.lane_fence import FENCE_MARGIN_M
 from kigras_sumo.sumo.right_of_way import internal_chain, internal_foes
-from kigras_sumo.sumo.world import lane_end, leads_to_edges, outside_lane
+from kigras_sumo.sumo.world import edge_of, lane_end, leads_to_edges, outside_lane
 
 HANDOFF_M = 15.0  # hand over this far before a conflict …
 HANDOFF_S = 3.0  # … plus this many seconds of driving at the current speed
@@ -96,7 +96,7 @@ def _is_fork(sim, lane: str, route_step: tuple[str, str], leads_to: dict) -> boo
     edge's lanes part: some lane of that edge does not lead to the next edge
     ``route_step[1]`` (it leads elsewhere, or ends). ``leads_to``: lane → the edges it
     leads to (:func:`world.leads_to_edges`), kept by the caller."""
-    edge = lane.rsplit("_", 1)[0]
+    edge = edge_of(lane)
     if edge != route_step[0]:
         return False
     lanes = (f"{edge}_{i}" for i in range(sim.edge.getLaneNumber(edge)))
@@ -129,8 +129,8 @@ def may_take_over(sim, vid: str, speed: float, caches: dict, fork_m: float = FOR
     1–1.5 m off its new lane's centre, and the model kept it there, straddling the line in
     queues (traced, arterial, ``--ahead``, twenty-eighth session)."""
     lane, pos = sim.vehicle.getLaneID(vid), sim.vehicle.getLanePosition(vid)
-    if not lane or pos < speed * history_s or lane.rsplit("_", 1)[0] == handed_on:
-        return False  # (no lane: teleporting; the lane's edge: internal ones too, as getRoadID)
+    if not lane or pos < speed * history_s or edge_of(lane) == handed_on:
+        return False  # (no lane: teleporting)
     dist = conflict_ahead(sim, vid, route_step_of(sim, vid), caches, lane, fork_m)
     return (dist > handoff_distance(speed) + RETAKE_MARGIN_M
             and centred(sim, vid, caches, lane, pos))
@@ -167,7 +167,7 @@ def handed_on(caches: dict, lane: str, route_step: tuple[str, str] | None) -> st
     back on that edge. None where the lane does not lead on along the route: SUMO changes
     it to one that does, and the model may take it back there."""
     kind = caches.get("ends", {}).get((lane, route_step), (None,))[0]
-    return None if kind == "wrong_lane" else lane.rsplit("_", 1)[0]
+    return None if kind == "wrong_lane" else edge_of(lane)
 
 
 def _has_foes(sim, via: str, caches: dict) -> bool:

@@ -239,6 +239,12 @@ def _stop_line(tls: list, v: float, decel: float) -> float:
     return np.inf
 
 
+def edge_of(lane: str) -> str:
+    """The edge of a lane id, as SUMO's getRoadID says: ``"AB_1"`` → ``"AB"``, a
+    junction's internal lane too (``":J0_0_0"`` → ``":J0_0"``)."""
+    return lane.rsplit("_", 1)[0]
+
+
 def lane_end(sim, vid: str, step: tuple[str, str] | None, cache: dict[str, set[str]],
              lane: str | None = None) -> float:
     """Distance (m) from ``vid``'s front bumper to the end of its lane where that lane, of
@@ -250,7 +256,7 @@ def lane_end(sim, vid: str, step: tuple[str, str] | None, cache: dict[str, set[s
     only to the off-ramp). ``cache``: lane → the edges it leads to, kept by the caller;
     ``lane``: the vehicle's lane if the caller has read it."""
     lane = sim.vehicle.getLaneID(vid) if lane is None else lane
-    if step is None or not lane or lane.rsplit("_", 1)[0] != step[0]:
+    if step is None or not lane or edge_of(lane) != step[0]:
         return np.inf
     if step[1] in leads_to_edges(sim, lane, cache):
         return np.inf
@@ -261,7 +267,7 @@ def leads_to_edges(sim, lane: str, cache: dict[str, set[str]]) -> set[str]:
     """The edges ``lane``'s links lead to (empty where it ends); ``cache``: lane → that
     set, kept by the caller (the network does not change)."""
     if lane not in cache:
-        cache[lane] = {link[0].rsplit("_", 1)[0] for link in sim.lane.getLinks(lane)}
+        cache[lane] = {edge_of(link[0]) for link in sim.lane.getLinks(lane)}
     return cache[lane]
 
 
