@@ -292,10 +292,15 @@ def _run_run(args: argparse.Namespace) -> int:
         def advance(dt: float) -> None:  # never past the total (float sums overshoot)
             bar.update(dt if bar.total is None else max(0.0, min(dt, bar.total - bar.n)))
 
+        def span(begin: float, end: float | None) -> None:  # the config's end, if any
+            bar.total = None if end is None else max(0.0, end - begin)
+            bar.refresh()
+
         s = run(args.config, args.out, model, takeover, args.end, args.gui, advance,
                 sampling, not getattr(args, "no_fcd", False),
                 GuardConfig() if getattr(args, "guard", False) else None,
-                SUBLANE_M if getattr(args, "sublane", None) is None else args.sublane)
+                SUBLANE_M if getattr(args, "sublane", None) is None else args.sublane,
+                on_span=span)
     _print_run(s)
     if s["interrupted"]:
         print(f"interrupted at {s['simulated_s']:.0f} s: the summary covers what was "
@@ -332,6 +337,9 @@ def _print_run(s: dict) -> None:
               f"; looked again at {s['second_looks']}, {s['redrawn_decisions']} drawn again")
     print(f"releases {s['releases']}; route completion "
           f"{'n/a' if done is None else f'{100 * done:.0f} %'} of finished takeovers")
+    if s.get("undrivable_selected"):
+        left = ", ".join(f"{n} {c}" for c, n in sorted(s["undrivable_selected"].items()))
+        print(f"selected but left to SUMO (a class the model does not drive): {left}")
 
 
 def _add_demo(sub: argparse._SubParsersAction) -> None:

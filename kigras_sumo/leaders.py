@@ -21,9 +21,11 @@ LEADER_CIRCLES = 5  # circles per box in the leader's corridor test (a truck: 4.
 
 def leader_ahead(ts: TokenSet, corridor_m: float, cfg: GuardConfig | None = None,
                  shapes: tuple[np.ndarray, ...] | None = None) -> tuple[np.ndarray, np.ndarray]:
-    """For each of the B targets: the gap (m) from its front to the nearest box ahead in
-    its corridor (inf if none; 0 if one already overlaps it) and that box's speed along
-    the target's heading (m/s, ≥ 0). Both (B,) float64.
+    """For each of the B targets: the gap (m) from its front to the box ahead in its
+    corridor that it must keep the lowest speed behind (with ``cfg``: Krauss's safe speed,
+    :func:`_most_constraining`; without: the nearest) (inf if none; 0 if one already
+    overlaps it) and that box's speed along the target's heading (m/s, ≥ 0). Both (B,)
+    float64.
 
     Each box is LEADER_CIRCLES circles along its length (radius half its width); a circle
     reaching into the corridor (the target's half-width + ``corridor_m`` either side of its
@@ -62,10 +64,21 @@ def leader_ahead(ts: TokenSet, corridor_m: float, cfg: GuardConfig | None = None
         near = gap <= (v * cfg.imminent_s + 5.0)[:, None]
         ahead &= (np.cos(heading) >= np.cos(np.radians(cfg.same_direction_deg))) | near
     gap = np.where(ahead, gap, np.inf)
-    k = gap.argmin(-1)
+    speeds = np.maximum(ts.agent_velocity[:, 1:, 0].astype(np.float64), 0.0)  # (B, K)
+    k = gap.argmin(-1) if cfg is None else _most_constraining(gap, speeds, cfg)
     rows = np.arange(len(k))
-    v_lead = np.maximum(ts.agent_velocity[rows, 1 + k, 0].astype(np.float64), 0.0)
-    return gap[rows, k], np.where(np.isfinite(gap[rows, k]), v_lead, 0.0)
+    return gap[rows, k], np.where(np.isfinite(gap[rows, k]), speeds[rows, k], 0.0)
+
+
+def _most_constraining(gap: np.ndarray, speeds: np.ndarray, cfg: GuardConfig) -> np.ndarray:
+    """(B,) index of the box with the lowest safe speed behind it among gaps (B, K) m at
+    speeds (B, K) m/s (the first among equals: the guard reads only the safe speed of the
+    pair returned). The nearest alone let a nearer, faster box
+    hide a standing one: a car passing in the next lane, reaching into the corridor (or
+    cutting in), 0 m ahead at 5.6 m/s, stood for the standing car 1.3 m beyond it, and the
+    restart rule then made the car behind go into that one (traced on a random
+    ``netgenerate`` network, thirtieth session)."""
+    return safe_speed(gap, speeds, cfg).argmin(-1)
 
 
 def _cutting_in(ts: TokenSet, cy: np.ndarray, reach: np.ndarray, heading: np.ndarray,

@@ -158,6 +158,25 @@ def test_a_ctrl_c_stops_the_run_after_its_step_and_the_summary_is_still_written(
     assert signal.getsignal(signal.SIGINT) is before  # the caller's handler is back
 
 
+def test_a_run_without_end_stops_at_the_configs_end(tmp_path):
+    """libsumo does not stop at ``<time><end>`` by itself: ``run`` does, as SUMO's binary
+    would, and tells the progress bar the span it will simulate."""
+    from kigras_sumo.sumo.controller import TakeoverConfig
+    from kigras_sumo.sumo.run import run
+
+    net = ROOT / "networks" / "intersection" / "intersection.net.xml"
+    routes = SCENARIO.parent / "intersection.rou.xml"
+    cfg = tmp_path / "short.sumocfg"
+    cfg.write_text(f'<configuration><input><net-file value="{net}"/><route-files '
+                   f'value="{routes}"/></input><time><begin value="2"/><end value="9.5"/>'
+                   f'</time></configuration>')
+    spans = []
+    s = run(cfg, tmp_path / "out", _model(), TakeoverConfig(fraction=0.5), fcd=False,
+            on_span=lambda begin, end: spans.append((begin, end)))
+    assert spans == [(pytest.approx(2.0), pytest.approx(9.5))]
+    assert s["simulated_s"] == pytest.approx(9.5) and not s["interrupted"]
+
+
 def test_every_registered_scenario_runs_for_a_minute(sim):
     from kigras_sumo import scenarios
     from kigras_sumo.data.sumo_network import read_network
@@ -252,6 +271,25 @@ def test_the_vehicles_present_at_attach_are_selected_in_sumos_order():
         sim.simulationStep()
         order = [v for v in sim.vehicle.getIDList() if v in ctl.history]
         assert 0 < len(order) < 12 and list(ctl.history) == order
+
+
+def test_bicycles_and_other_classes_the_model_does_not_drive_stay_sumos():
+    """A seeded fraction of 1 selects every vehicle; the bicycle stays SUMO's (counted),
+    the car beside it is taken over (junctions by the model: no settling rule in the way)."""
+    from sumo_helpers import sumo_on
+
+    with sumo_on("grid3x3") as (sim, controllers):
+        sim.route.add("r", ["A0B0", "B0C0"])
+        sim.vehicle.add("bike", "r", typeID="DEFAULT_BIKETYPE", departPos="5",
+                        departSpeed="4")
+        sim.vehicle.add("car", "r", departPos="30", departSpeed="10")
+        sim.simulationStep()
+        ctl = attach(sim, _model(), fraction=1.0, junctions="kigras")
+        controllers.append(ctl)
+        for _ in range(20):
+            sim.simulationStep()
+        assert "car" in ctl.driven and "bike" not in ctl.driven and "bike" not in ctl.history
+        assert dict(ctl.counters.undrivable) == {"bicycle": 1}
 
 
 def test_the_guards_first_look_beside_the_model_draws_what_it_draws_after_it(

@@ -51,6 +51,23 @@ def test_the_leader_is_the_nearest_box_in_the_corridor_ahead():
     assert np.isinf(gap[0]) and v_lead[0] == 0.0
 
 
+def test_a_nearer_faster_box_does_not_hide_a_standing_one_from_the_guard():
+    """Traced (a random network): a car passing in the next lane reached into the standing
+    ego's corridor 0 m ahead at 5.6 m/s; the standing car 1.3 m beyond it was hidden, the
+    restart rule saw the way clear (safe speed 3.8 m/s) and made the ego go into it."""
+    cfg = GuardConfig()
+    world = cars([[0, 0], [2.2, -1.8], [5.9, 0.3]], [0, 0.07, 0], [0, 5.6, 0])
+    gap, v_lead = leader_ahead(_tokens(world), cfg.corridor_m, cfg)
+    assert 1.0 < gap[0] < 1.6 and v_lead[0] == 0.0  # the standing car, not the passing one
+    nearest, _ = leader_ahead(_tokens(world), cfg.corridor_m)  # without cfg: the nearest
+    assert nearest[0] == 0.0
+    guarded, _ = guard_logits(torch.zeros(1, len(VOCAB)), _tokens(world), cfg)
+    kept = torch.isfinite(guarded[0])
+    accel = torch.as_tensor(VOCAB.decode(np.arange(len(VOCAB)))[:, 0])
+    assert bool(kept[accel <= 0.0].any())  # standing still is allowed
+    assert not bool(kept[accel > 2.0].any())  # going is not (safe speed 0.7 m/s)
+
+
 def test_safe_speed_is_krauss_and_lets_a_stopped_follower_wait():
     cfg = GuardConfig()
     v = safe_speed(np.array([21.0, 1.0, np.inf]), np.array([0.0, 0.0, 5.0]), cfg)

@@ -167,7 +167,7 @@ def _second(now: dict[int, dict], first, final, ts, slot_rows, state, vocab) -> 
 
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("scenario", help="a folder of scenarios/")
+    ap.add_argument("scenario", help="a folder of scenarios/, or a .sumocfg path")
     ap.add_argument("vehicles", help="the learned cars' SUMO ids, comma-separated")
     ap.add_argument("start", type=float, help="window start, simulated s")
     ap.add_argument("end", type=float, help="window end, simulated s")

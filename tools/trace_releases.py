@@ -112,15 +112,19 @@ def _new_overlaps(sim, ctl, before: set) -> tuple[list[dict], set]:
 
 def start_scenario(scenario: str, seed: int, sublane: float | None,
                    extra: tuple[str, ...] = ()):
-    """libsumo started on ``scenarios/<scenario>`` as ``kigras-sumo run`` starts it
-    (collision checks, sublanes of ``sublane`` m, None: whole lanes), quiet; returns it."""
+    """libsumo started on ``scenarios/<scenario>`` (or a ``.sumocfg`` path of one's own) as
+    ``kigras-sumo run`` starts it (its step length, collision checks, sublanes of
+    ``sublane`` m, None: whole lanes), quiet; returns it."""
     import libsumo as sim
 
+    from kigras_sumo.constants import DT_LOG
     from kigras_sumo.sumo.run import COLLISIONS, sublane_args
 
-    cfg = ROOT / "scenarios" / scenario / f"{scenario}.sumocfg"
-    sim.start(["sumo", "-c", str(cfg), "--seed", str(seed), "--no-step-log", "true",
-               "--no-warnings", "true", *COLLISIONS, *sublane_args(sublane), *extra])
+    cfg = (Path(scenario) if scenario.endswith(".sumocfg")
+           else ROOT / "scenarios" / scenario / f"{scenario}.sumocfg")
+    sim.start(["sumo", "-c", str(cfg), "--seed", str(seed), "--step-length", str(DT_LOG),
+               "--no-step-log", "true", "--no-warnings", "true", *COLLISIONS,
+               *sublane_args(sublane), *extra])
     return sim
 
 
@@ -185,7 +189,7 @@ def trace(scenario: str, end: float, guard: bool, seed: int, takeover: float,
 
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("scenario", help="a folder of scenarios/")
+    ap.add_argument("scenario", help="a folder of scenarios/, or a .sumocfg path")
     ap.add_argument("--end", type=float, default=600.0, help="simulated seconds")
     ap.add_argument("--no-guard", action="store_true", help="the model alone")
     ap.add_argument("--seed", type=int, default=0)

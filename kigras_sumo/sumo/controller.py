@@ -41,7 +41,7 @@ from kigras_sumo.sumo.handback import hand_back, release_cause, retry_routes
 from kigras_sumo.sumo.handoff import conflict_ahead, handed_on, handoff_distance, may_take_over
 from kigras_sumo.sumo.listener import add_listener
 from kigras_sumo.sumo.shadow import follow_caps, hold_caps, reaching_sides
-from kigras_sumo.sumo.takeover import Counters, Driven, Fleet, TakeoverConfig
+from kigras_sumo.sumo.takeover import Counters, Driven, Fleet, TakeoverConfig, drivable
 from kigras_sumo.sumo.world import edge_of, read_agents, read_signals, route_mask
 from kigras_sumo.tokens import StaticMap
 
@@ -161,9 +161,14 @@ class KigrasController:
             vtype = sim.vehicle.getTypeID(vid)
             marked = bool(sim.vehicle.getParameter(vid, tk.param)
                           or sim.vehicletype.getParameter(vtype, tk.param))
-            self.selected[vid] = (vtype in tk.vtypes or marked
-                                  or bool(self._pattern and self._pattern.search(vid))
-                                  or self._rng.random() < tk.fraction)
+            wanted = (vtype in tk.vtypes or marked
+                      or bool(self._pattern and self._pattern.search(vid))
+                      or self._rng.random() < tk.fraction)
+            if wanted and not drivable(vclass := sim.vehicle.getVehicleClass(vid)):
+                # after the draw: the other vehicles' draws do not depend on the classes
+                self.counters.undrivable[vclass] += 1
+                wanted = False
+            self.selected[vid] = wanted
         return self.selected[vid]
 
     def _select_new(self) -> set[str]:

@@ -82,13 +82,24 @@ def stop_on_interrupt() -> Iterator[StopRequest]:
         signal.signal(signal.SIGINT, previous)
 
 
+def sumo_end(sim) -> float | None:
+    """The simulated time (s) SUMO's own binary would stop at: ``--end`` or the config's
+    ``<time><end>`` (None: none set, run until no vehicle is left). libsumo and TraCI do
+    not stop there by themselves — the client's loop must."""
+    end = sim.simulation.getEndTime()
+    return None if end < 0 else float(end)
+
+
 def run(cfg: Path, out: Path, model, takeover: TakeoverConfig, end: float | None = None,
         gui: bool = False, progress: Callable[[float], None] | None = None,
         sampling: SamplingConfig = SamplingConfig(), fcd: bool = True,
-        guard: GuardConfig | None = None, sublane: float | None = SUBLANE_M) -> dict:
-    """Run the scenario to ``end`` (or its own end); returns (and writes) the summary.
-    ``sublane``: SUMO's lateral resolution, m (None: whole lanes). A Ctrl-C stops the run
-    after the current step; the summary of what was simulated is still written (with
+        guard: GuardConfig | None = None, sublane: float | None = SUBLANE_M,
+        on_span: Callable[[float, float | None], None] | None = None) -> dict:
+    """Run the scenario to ``end`` (or the config's end, or until no vehicle is left);
+    returns (and writes) the summary. ``sublane``: SUMO's lateral resolution, m (None:
+    whole lanes). ``on_span(begin, end)`` is called once SUMO has started, with the
+    simulated times (s) the run spans (end None: unknown). A Ctrl-C stops the run after
+    the current step; the summary of what was simulated is still written (with
     ``"interrupted": true``) along with SUMO's outputs."""
     import libsumo as sim
 
@@ -97,6 +108,9 @@ def run(cfg: Path, out: Path, model, takeover: TakeoverConfig, end: float | None
     if gui:
         import traci as sim  # noqa: F811 - sumo-gui needs traci
     sim.start(run_command(cfg, out, takeover.seed, end, gui, fcd, sublane))
+    end = sumo_end(sim)
+    if on_span is not None:
+        on_span(sim.simulation.getTime(), end)
     ctl = KigrasController(sim, model, net, takeover, sampling, guard)
     add_listener(sim, ctl)
     stats = RunStats()
@@ -136,4 +150,5 @@ def _counts(ctl: KigrasController, wall: float) -> dict:
             "releases": dict(c.releases), "controller_errors": c.errors,
             "guarded_decisions": c.guarded, "second_looks": c.second_looks,
             "redrawn_decisions": c.redrawn, "shadow_holds": c.shadow_holds,
+            "undrivable_selected": dict(c.undrivable),
             "model_worker_failure": ctl.decider.failure}

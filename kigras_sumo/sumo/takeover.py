@@ -12,6 +12,21 @@ from kigras_sumo.constants import DT_MODEL
 from kigras_sumo.sumo.handoff import FORK_M, JUNCTION_MODES
 
 
+# SUMO's vehicle classes the model does not drive: it learned motor vehicles on roads
+# (NGSIM's cars, trucks and motorcycles); a bicycle, a person or a rail vehicle given its
+# actions would leave its own dynamics (and, for rails, its track). Selected vehicles of
+# these classes stay SUMO's and are counted (Counters.undrivable).
+UNDRIVABLE_VCLASSES = frozenset({
+    "pedestrian", "bicycle", "wheelchair", "scooter", "tram", "rail_urban", "rail",
+    "rail_electric", "rail_fast", "subway", "cable_car", "ship", "container", "aircraft",
+    "drone"})
+
+
+def drivable(vclass: str) -> bool:
+    """Whether the model may drive a vehicle of SUMO's vClass ``vclass``."""
+    return vclass not in UNDRIVABLE_VCLASSES
+
+
 @dataclass(frozen=True)
 class TakeoverConfig:
     """Who is driven: a seeded ``fraction`` of vehicles, vehicles of ``vtypes``, ids matching
@@ -134,6 +149,8 @@ class Counters:
     second_looks: int = 0  # decisions looked at again with the neighbours' plans …
     redrawn: int = 0  # … and drawn again (kigras_sumo.joint_guard)
     shadow_holds: int = 0  # SUMO followers held behind a learned car reaching into their lane
+    undrivable: Counter = field(default_factory=Counter)  # vClass → selected vehicles left
+    # to SUMO because the model does not drive that class (UNDRIVABLE_VCLASSES)
     route_m: dict = field(default_factory=dict)
 
     def count_guard(self, draw) -> None:
