@@ -11,7 +11,6 @@ import numpy as np
 from kigras_sumo.constants import DT_MODEL
 from kigras_sumo.sumo.handoff import FORK_M, JUNCTION_MODES
 
-
 # SUMO's vehicle classes the model does not drive: it learned motor vehicles on roads
 # (NGSIM's cars, trucks and motorcycles); a bicycle, a person or a rail vehicle given its
 # actions would leave its own dynamics (and, for rails, its track). Selected vehicles of
