@@ -20,9 +20,11 @@ the leaders along the lanes are known.
 within its 50 m — at 19 m/s a stopped car 50 m ahead is about the last one it can still
 stop for at 4.5 m/s²; in SUMO the leader along the vehicle's lanes is added, see
 :func:`guard_logits`):
-the nearest box, vehicle or pedestrian, whose extent in the target's frame overlaps the
-target's lane corridor (its half-width plus a margin) in front of it; that box's speed
-along the target's heading is the leader speed (0 if it comes towards the target).
+of the boxes, vehicles or pedestrians, whose extent in the target's frame overlaps the
+target's lane corridor (its half-width plus a margin) in front of it, the one with the
+lowest safe speed behind it (a nearer, faster one must not hide a standing one); that
+box's speed along the target's heading is the leader speed (0 if it comes towards the
+target).
 Boxes are taken by their axis-aligned extent in the target's frame; one heading well
 away from the target (crossing, turning, oncoming) counts only when it is imminent —
 without that filter guarded cars at a junction wait for each other (measured: 96 of 111
