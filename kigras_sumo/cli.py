@@ -244,6 +244,10 @@ def _add_run(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--sublane", type=float, default=None, metavar="M",
                    help="SUMO's lateral resolution in m, so that its drivers see learned "
                         "ones across lane lines (default 0.8; 0: whole lanes)")
+    p.add_argument("--step-length", type=float, default=None, metavar="S",
+                   help="SUMO's step length in s (default 0.1 whatever the config says: "
+                        "the plugin's figures are measured at 0.1 s; the model decides "
+                        "every 0.5 s at any step length)")
     p.add_argument("--junctions", choices=("sumo", "kigras"), default="sumo",
                    help="who drives junction crossings with foes: SUMO (default; learned "
                         "cars are handed over before and taken over again behind) or the "
@@ -273,6 +277,7 @@ def _run_run(args: argparse.Namespace) -> int:
     from kigras_sumo.sumo.run import SUBLANE_M, run
 
     network_of(args.config)  # one-line error before anything starts
+    step = _step_length(args)
     try:
         takeover = TakeoverConfig(
             fraction=args.takeover if args.takeover is not None else 0.0,
@@ -300,7 +305,7 @@ def _run_run(args: argparse.Namespace) -> int:
                 sampling, not getattr(args, "no_fcd", False),
                 GuardConfig() if getattr(args, "guard", False) else None,
                 SUBLANE_M if getattr(args, "sublane", None) is None else args.sublane,
-                on_span=span)
+                on_span=span, step_length=step)
     _print_run(s)
     if s["interrupted"]:
         print(f"interrupted at {s['simulated_s']:.0f} s: the summary covers what was "
@@ -308,6 +313,23 @@ def _run_run(args: argparse.Namespace) -> int:
         return 130
     print(f"wrote {args.out / 'summary.json'}")
     return 0
+
+
+def _step_length(args: argparse.Namespace) -> float:
+    """SUMO's step length for ``run`` (s): ``--step-length``, else 0.1 — said so on stderr
+    where the config asks for another (a user's config is otherwise silently overridden)."""
+    from kigras_sumo.constants import DT_LOG
+    from kigras_sumo.sumo.record import config_step_length
+
+    if getattr(args, "step_length", None) is not None:
+        if not args.step_length > 0.0:
+            raise DataError("--step-length", "must be positive (s)")
+        return args.step_length
+    asked = config_step_length(args.config)
+    if abs(asked - DT_LOG) > 1e-9:
+        print(f"{args.config}: stepping SUMO at {DT_LOG} s, not the config's {asked:g} s "
+              f"(--step-length {asked:g} to keep it)", file=sys.stderr)
+    return DT_LOG
 
 
 def _print_run(s: dict) -> None:

@@ -175,6 +175,32 @@ def test_a_run_without_end_stops_at_the_configs_end(tmp_path):
             on_span=lambda begin, end: spans.append((begin, end)))
     assert spans == [(pytest.approx(2.0), pytest.approx(9.5))]
     assert s["simulated_s"] == pytest.approx(9.5) and not s["interrupted"]
+    assert s["step_length_s"] == pytest.approx(0.1)
+
+
+def test_run_says_when_it_steps_otherwise_than_the_config(tmp_path, capsys):
+    """A config without <step-length> asks for SUMO's 1 s: run steps at 0.1 s and says so;
+    ``--step-length`` keeps the config's."""
+    import json
+
+    from kigras_sumo.cli import main
+    from kigras_sumo.sumo.record import config_step_length
+
+    net = ROOT / "networks" / "intersection" / "intersection.net.xml"
+    routes = SCENARIO.parent / "intersection.rou.xml"
+    cfg = tmp_path / "one_second.sumocfg"
+    cfg.write_text(f'<configuration><input><net-file value="{net}"/><route-files '
+                   f'value="{routes}"/></input><time><end value="4"/></time></configuration>')
+    assert config_step_length(cfg) == 1.0 and config_step_length(SCENARIO) == 0.1
+    from kigras_sumo.train import export_model
+
+    export_model(tmp_path / "m.pt", _model(), {})
+    for extra, note, step in (([], True, 0.1), (["--step-length", "1"], False, 1.0)):
+        out = tmp_path / f"out{step}"
+        assert main(["run", str(cfg), "--model", str(tmp_path / "m.pt"), "--takeover", "0.5",
+                     "--no-fcd", "--out", str(out), *extra]) == 0
+        assert ("stepping SUMO at 0.1 s, not the config's 1 s" in capsys.readouterr().err) == note
+        assert json.loads((out / "summary.json").read_text())["step_length_s"] == step
 
 
 def test_every_registered_scenario_runs_for_a_minute(sim):

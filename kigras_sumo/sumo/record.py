@@ -62,6 +62,17 @@ def network_of(cfg: Path) -> Path:
     return net
 
 
+def config_step_length(cfg: Path) -> float:
+    """The step length (s) a .sumocfg asks for: its ``<time><step-length>``, or SUMO's
+    default of 1 s. (A config :func:`network_of` has read already; an unreadable value
+    reads as the default.)"""
+    try:
+        node = ET.parse(cfg).getroot().find("./time/step-length")
+        return float(node.get("value")) if node is not None else 1.0
+    except (OSError, ET.ParseError, TypeError, ValueError):
+        return 1.0
+
+
 def sumo_command(cfg: Path, rc: RecordConfig) -> list[str]:
     cmd = ["sumo", "-c", str(cfg), "--step-length", str(DT_LOG), "--seed", str(rc.seed),
            "--no-step-log", "true", "--no-warnings", "true", "--duration-log.disable", "true"]

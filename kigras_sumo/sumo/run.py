@@ -45,10 +45,11 @@ def sublane_args(resolution: float | None) -> list[str]:
 
 
 def run_command(cfg: Path, out: Path, seed: int, end: float | None, gui: bool,
-                fcd: bool = True, sublane: float | None = SUBLANE_M) -> list[str]:
+                fcd: bool = True, sublane: float | None = SUBLANE_M,
+                step_length: float = DT_LOG) -> list[str]:
     out = out.resolve()  # SUMO may resolve relative output paths against the config's folder
     cmd = ["sumo-gui" if gui else "sumo", "-c", str(cfg), "--seed", str(seed),
-           "--step-length", str(DT_LOG), "--no-step-log", "true", "--no-warnings", "true",
+           "--step-length", str(step_length), "--no-step-log", "true", "--no-warnings", "true",
            "--tripinfo-output", str(out / "tripinfo.xml"), *COLLISIONS,
            *sublane_args(sublane)]
     if fcd:
@@ -94,10 +95,13 @@ def run(cfg: Path, out: Path, model, takeover: TakeoverConfig, end: float | None
         gui: bool = False, progress: Callable[[float], None] | None = None,
         sampling: SamplingConfig = SamplingConfig(), fcd: bool = True,
         guard: GuardConfig | None = None, sublane: float | None = SUBLANE_M,
-        on_span: Callable[[float, float | None], None] | None = None) -> dict:
+        on_span: Callable[[float, float | None], None] | None = None,
+        step_length: float = DT_LOG) -> dict:
     """Run the scenario to ``end`` (or the config's end, or until no vehicle is left);
     returns (and writes) the summary. ``sublane``: SUMO's lateral resolution, m (None:
-    whole lanes). ``on_span(begin, end)`` is called once SUMO has started, with the
+    whole lanes). ``step_length``: SUMO's, s, whatever the config says (the plugin's
+    figures are measured at 0.1 s; the model decides every 0.5 s at any step length).
+    ``on_span(begin, end)`` is called once SUMO has started, with the
     simulated times (s) the run spans (end None: unknown). A Ctrl-C stops the run after
     the current step; the summary of what was simulated is still written (with
     ``"interrupted": true``) along with SUMO's outputs."""
@@ -107,7 +111,7 @@ def run(cfg: Path, out: Path, model, takeover: TakeoverConfig, end: float | None
     net = read_network(network_of(cfg))
     if gui:
         import traci as sim  # noqa: F811 - sumo-gui needs traci
-    sim.start(run_command(cfg, out, takeover.seed, end, gui, fcd, sublane))
+    sim.start(run_command(cfg, out, takeover.seed, end, gui, fcd, sublane, step_length))
     end = sumo_end(sim)
     if on_span is not None:
         on_span(sim.simulation.getTime(), end)
@@ -135,6 +139,7 @@ def run(cfg: Path, out: Path, model, takeover: TakeoverConfig, end: float | None
                "trips": trip_summary(out / "tripinfo.xml", ctl.counters.route_m),
                "guard": asdict(guard) if guard else None,
                "takeover": asdict(takeover), "sampling": asdict(sampling),
+               "step_length_s": step_length,
                "sublane_m": sublane or None}
     with atomic_write(out / "summary.json", "w") as f:
         json.dump(summary, f, indent=2)
