@@ -2,6 +2,7 @@
 over again behind it (real libsumo on the shipped networks)."""
 
 import numpy as np
+import pytest
 from sumo_helpers import fixed_policy, sumo_on
 
 from kigras_sumo.guard import GuardConfig
@@ -212,3 +213,62 @@ def test_a_car_handed_over_and_slowed_before_a_junction_stays_with_sumo_to_it():
         left = end - sim.vehicle.getLanePosition("car")
         assert sim.vehicle.getSpeed("car") < 0.1 and left > handoff_distance(0.0) + 10.0
         assert retaken == 0 and "car" in ctl.paused  # (the old rule: taken back here)
+
+
+def _bend_network(folder):
+    """Two 2-lane edges meeting at a 90° bend with no foes, as netconvert builds it by
+    default: the inner lane's internal lane turns within 2.6 m (radius ~1.6 m)."""
+    import subprocess
+
+    import sumo
+
+    (folder / "n.nod.xml").write_text('<nodes><node id="A" x="0" y="0"/><node id="B" '
+                                      'x="150" y="0"/><node id="C" x="150" y="150"/></nodes>')
+    (folder / "n.edg.xml").write_text(
+        '<edges><edge id="AB" from="A" to="B" numLanes="2" speed="16"/>'
+        '<edge id="BC" from="B" to="C" numLanes="2" speed="16"/></edges>')
+    net = folder / "bend.net.xml"
+    subprocess.run([f"{sumo.SUMO_HOME}/bin/netconvert", "-n", str(folder / "n.nod.xml"),
+                    "-e", str(folder / "n.edg.xml"), "-o", str(net), "--no-turnarounds"],
+                   check=True, capture_output=True)
+    return net
+
+
+def test_turn_radius_of_a_polyline():
+    from kigras_sumo.sumo.handoff import turn_radius
+
+    arc = np.linspace(0.0, np.pi / 2, 20)
+    quarter = np.stack([10.0 * np.sin(arc), 10.0 - 10.0 * np.cos(arc)], -1)  # radius 10 …
+    lead = np.array([[-5.0, 0.0], *quarter, [10.0, 15.0]])  # … with straight ends, as used
+    assert turn_radius(lead, 10.0 * np.pi / 2) == pytest.approx(10.0, rel=1e-6)
+    assert turn_radius(np.array([[0.0, 0.0], [5.0, 0.1], [10.0, 0.0]]), 10.0) == np.inf
+
+
+def test_a_bend_tighter_than_a_learned_car_can_turn_is_sumos(tmp_path):
+    """The inner lane's link has no foes, but the guard's 4.5-m turn radius cannot follow
+    it: the car is handed to SUMO before it (without: it left the road there)."""
+    import libsumo as sim
+
+    from kigras_sumo.sumo.controller import attach
+    from kigras_sumo.sumo.run import COLLISIONS
+
+    sim.start(["sumo", "-n", str(_bend_network(tmp_path)), "--step-length", "0.1",
+               "--no-step-log", "true", "--no-warnings", "true", *COLLISIONS])
+    try:
+        sim.route.add("r", ["AB", "BC"])
+        sim.vehicle.add("inner", "r", departLane="1", departPos="5", departSpeed="10")
+        sim.vehicle.add("outer", "r", departLane="0", departPos="5", departSpeed="10")
+        ctl = attach(sim, _cruise(), fraction=1.0, guard=GuardConfig(), sampling=GREEDY)
+        handed_on = {}  # car → the lane it was handed to SUMO on
+        for _ in range(300):
+            sim.simulationStep()
+            for vid in set(ctl.paused) - set(handed_on):
+                handed_on[vid] = sim.vehicle.getLaneID(vid)
+        c = ctl.counters
+        # the inner car before its bend; the outer (radius 4.9 m) drove into the junction
+        assert handed_on["inner"] == "AB_1" and handed_on["outer"].startswith(":B_")
+        assert dict(c.releases) == {"route_end": 2} and c.errors == 0
+        ctl.detach()
+    finally:
+        sim.simulationStep()
+        sim.close()

@@ -6,7 +6,8 @@ not yield to it and its own right of way must be guessed (:mod:`right_of_way`); 
 give-way lines, boxes locked inside junctions, pedestrians walked into learned cars
 standing on crosswalks, 10–79 % of learned trips completed. With ``junctions="sumo"``
 (``TakeoverConfig``) a learned car is handed to SUMO's junction model shortly before
-every junction link that has foes, and as soon as it is on a lane that does not lead on
+every junction link that has foes or turns tighter than a learned car can (SHARP_RADIUS_M),
+and as soon as it is on a lane that does not lead on
 along its route (the model knows the route by edges, not by lanes: SUMO's strategic lane
 changing takes it to a lane that does), and taken over again once it has ``history_s`` of
 SUMO-driven history, the next conflict is far enough ahead, it has left the edge it was
@@ -37,6 +38,10 @@ RETAKE_LATERAL_M = 0.3  # … and SUMO's car at most this far (m) off its lane's
 # box's sides at least the lane fence's margin inside the lane's edges (:func:`centred`) …
 RETAKE_HEADING_DEG = 3.0  # … turned at most this much from its lane
 FORK_M = 100.0  # a fork counts as a conflict this far before the end of its edge
+SHARP_RADIUS_M = 4.5  # a junction link turning tighter than this (m) is SUMO's too: the
+# guard allows no yaw rate above speed / 4.5 m (GuardConfig.min_turn_radius_m), so a
+# learned car cannot follow it (a random netgenerate network's 90° bend in 2.6 m: the car
+# left the road; thirtieth session)
 JUNCTION_MODES = ("sumo", "kigras")
 
 
@@ -48,7 +53,8 @@ def handoff_distance(speed: float) -> float:
 def conflict_ahead(sim, vid: str, route_step: tuple[str, str] | None, caches: dict,
                    lane: str | None = None, fork_m: float = FORK_M) -> float:
     """Distance (m) from ``vid``'s front bumper to the next place SUMO's rules should
-    handle: the end of its lane before a junction link whose internal lanes have foes, or
+    handle: the end of its lane before a junction link whose internal lanes have foes or
+    turn tighter than SHARP_RADIUS_M (:func:`_too_sharp`), or
     ``fork_m`` before the end of a fork (:func:`_is_fork`; ``fork_m`` 0: forks are not
     handed over). 0 on a junction's internal lane and on a lane that does not lead to the
     route's next edge (``route_step``: the route's current and next edge;
@@ -78,13 +84,15 @@ def conflict_ahead(sim, vid: str, route_step: tuple[str, str] | None, caches: di
 def _lane_end_kind(sim, vid: str, lane: str, route_step: tuple[str, str] | None,
                    caches: dict) -> str | None:
     """What ends ``lane`` for ``vid`` on ``route_step``: "wrong_lane" (it does not lead to
-    the route's next edge), "conflict" (a junction link with foes), "fork" (a lane of its
+    the route's next edge), "conflict" (a junction link with foes, or too sharp a one),
+    "fork" (a lane of its
     edge does not lead on), or None."""
     leads_to = caches.setdefault("leads_to", {})
     if np.isfinite(lane_end(sim, vid, route_step, leads_to, lane)):
         return "wrong_lane"
     links = sim.vehicle.getNextLinks(vid)
-    if links and links[0][4] and _has_foes(sim, links[0][4], caches):
+    if links and links[0][4] and (_has_foes(sim, links[0][4], caches)
+                                  or _too_sharp(sim, lane, links[0][4], caches)):
         return "conflict"
     if route_step is not None and _is_fork(sim, lane, route_step, leads_to):
         return "fork"
@@ -176,3 +184,29 @@ def _has_foes(sim, via: str, caches: dict) -> bool:
     links = caches.setdefault("links", {})
     chain, _ = internal_chain(sim, via, links)
     return bool(internal_foes(sim, chain, links))
+
+
+def _too_sharp(sim, lane: str, via: str, caches: dict) -> bool:
+    """Whether the junction link from ``lane`` entered by internal lane ``via`` turns
+    tighter than SHARP_RADIUS_M (:func:`turn_radius` of the path from ``lane``'s last
+    segment over the internal lanes to the next normal lane's first)."""
+    chain, length = internal_chain(sim, via, caches.setdefault("links", {}))
+    nxt = sim.lane.getLinks(chain[-1]) if chain else ()
+    xy = [*sim.lane.getShape(lane)[-2:]]
+    for internal in chain:
+        xy += sim.lane.getShape(internal)
+    if nxt:
+        xy += sim.lane.getShape(nxt[0][0])[:2]
+    return turn_radius(np.asarray(xy, float), length) < SHARP_RADIUS_M
+
+
+def turn_radius(xy: np.ndarray, length: float) -> float:
+    """The mean radius (m) of a path turning along polyline ``xy`` (N, 2) m within
+    ``length`` m: ``length`` over the sum of its absolute heading changes (inf for a
+    straight one, or for less than 10° in all)."""
+    d = np.diff(xy, axis=0)
+    d = d[np.hypot(d[:, 0], d[:, 1]) > 1e-6]
+    heading = np.arctan2(d[:, 1], d[:, 0])
+    turn = float(np.abs(np.angle(np.exp(1j * np.diff(heading)))).sum())
+    return length / turn if turn > math.radians(10.0) else math.inf
+
