@@ -272,3 +272,37 @@ def test_a_bend_tighter_than_a_learned_car_can_turn_is_sumos(tmp_path):
     finally:
         sim.simulationStep()
         sim.close()
+
+
+def test_a_car_with_a_stop_on_its_route_is_sumos_for_the_stop(tmp_path):
+    """SUMO serves the stop (a bus stop, parking): the car is handed over before it and
+    taken over again behind it; never marked stopped while the model moves it."""
+    import libsumo as sim
+
+    from kigras_sumo.sumo.controller import attach
+    from kigras_sumo.sumo.run import COLLISIONS
+
+    sim.start(["sumo", "-n", str(_bend_network(tmp_path)), "--step-length", "0.1",
+               "--no-step-log", "true", "--no-warnings", "true", *COLLISIONS])
+    try:
+        sim.route.add("r", ["AB", "BC"])
+        sim.vehicle.add("bus", "r", departLane="0", departPos="5", departSpeed="10")
+        sim.vehicle.setStop("bus", "AB", pos=110.0, laneIndex=0, duration=5.0)
+        ctl = attach(sim, _cruise(), ids="bus", guard=GuardConfig(), sampling=GREEDY)
+        stopped_driven = stopped_sumo = 0
+        handed_at = None  # where on AB the car was first handed to SUMO, m
+        for _ in range(400):
+            sim.simulationStep()
+            if "bus" not in sim.vehicle.getIDList():
+                break
+            if handed_at is None and "bus" in ctl.paused:
+                handed_at = sim.vehicle.getLanePosition("bus")
+            stopped = sim.vehicle.isStopped("bus")
+            stopped_driven += stopped and "bus" in ctl.driven
+            stopped_sumo += stopped and "bus" not in ctl.driven
+        assert stopped_driven == 0 and stopped_sumo >= 45  # its 5 s at the stop, SUMO's
+        assert handed_at < 110.0 - 15.0 and ctl.counters.errors == 0  # 15 m + 3 s before
+        ctl.detach()
+    finally:
+        sim.simulationStep()
+        sim.close()

@@ -53,8 +53,8 @@ def handoff_distance(speed: float) -> float:
 def conflict_ahead(sim, vid: str, route_step: tuple[str, str] | None, caches: dict,
                    lane: str | None = None, fork_m: float = FORK_M) -> float:
     """Distance (m) from ``vid``'s front bumper to the next place SUMO's rules should
-    handle: the end of its lane before a junction link whose internal lanes have foes or
-    turn tighter than SHARP_RADIUS_M (:func:`_too_sharp`), or
+    handle: its next stop (:func:`stop_ahead`), the end of its lane before a junction link
+    whose internal lanes have foes or turn tighter than SHARP_RADIUS_M (:func:`_too_sharp`), or
     ``fork_m`` before the end of a fork (:func:`_is_fork`; ``fork_m`` 0: forks are not
     handed over). 0 on a junction's internal lane and on a lane that does not lead to the
     route's next edge (``route_step``: the route's current and next edge;
@@ -66,6 +66,27 @@ def conflict_ahead(sim, vid: str, route_step: tuple[str, str] | None, caches: di
         return np.inf
     if lane.startswith(":"):
         return 0.0
+    return min(_lane_conflict(sim, vid, route_step, caches, lane, fork_m),
+               stop_ahead(sim, vid))
+
+
+def stop_ahead(sim, vid: str) -> float:
+    """Distance (m) along its route from ``vid``'s front bumper to its next stop's end (a
+    ``<stop>`` of its route: a bus stop, parking, a halt; inf without one, or one it cannot
+    reach on its route). A moved car ran past its stop and SUMO marked it stopped there,
+    reading speed 0 while ``moveToXY`` went on moving it: SUMO stops it instead."""
+    stops = sim.vehicle.getStops(vid, 1)  # 0.7 µs without a stop
+    if not stops:
+        return np.inf
+    lane = stops[0].lane
+    d = sim.vehicle.getDrivingDistance(vid, edge_of(lane), stops[0].endPos,
+                                       int(lane.rsplit("_", 1)[1]))
+    return d if d >= 0.0 else np.inf  # (unreachable: SUMO's INVALID_DOUBLE_VALUE)
+
+
+def _lane_conflict(sim, vid: str, route_step: tuple[str, str] | None, caches: dict,
+                   lane: str, fork_m: float) -> float:
+    """:func:`conflict_ahead`'s distance (m) on a normal ``lane``, stops aside."""
     ends = caches.setdefault("ends", {})  # (lane, route step) → (what ends it, its length)
     key = (lane, route_step)
     if key not in ends:
