@@ -37,6 +37,22 @@ def sumo_on(network: str, *extra: str):
         sim.close()
 
 
+def netconvert(folder: Path, nodes: str, edges: str, *extra: str, name: str = "net") -> Path:
+    """A network built by SUMO's netconvert in ``folder`` from the ``<node>`` and ``<edge>``
+    elements given (``extra``: more netconvert options); returns its .net.xml."""
+    import subprocess
+
+    import sumo
+
+    (folder / f"{name}.nod.xml").write_text(f"<nodes>{nodes}</nodes>")
+    (folder / f"{name}.edg.xml").write_text(f"<edges>{edges}</edges>")
+    net = folder / f"{name}.net.xml"
+    subprocess.run([f"{sumo.SUMO_HOME}/bin/netconvert", "-n", str(folder / f"{name}.nod.xml"),
+                    "-e", str(folder / f"{name}.edg.xml"), "-o", str(net), "--no-turnarounds",
+                    *extra], check=True, capture_output=True)
+    return net
+
+
 def follower_sees(offset_m, remote: bool, each_step=None, steps: int = 75) -> tuple[bool, float]:
     """A car 100 m behind, in the next lane at 25 m/s, and one ahead in lane 0 at 15 m/s
     placed ``offset_m`` left of its lane's centre — by ``moveToXY`` (``remote``) or by

@@ -3,7 +3,7 @@ over again behind it (real libsumo on the shipped networks)."""
 
 import numpy as np
 import pytest
-from sumo_helpers import fixed_policy, sumo_on
+from sumo_helpers import fixed_policy, netconvert, sumo_on
 
 from kigras_sumo.guard import GuardConfig
 from kigras_sumo.sampling import SamplingConfig
@@ -218,20 +218,10 @@ def test_a_car_handed_over_and_slowed_before_a_junction_stays_with_sumo_to_it():
 def _bend_network(folder):
     """Two 2-lane edges meeting at a 90° bend with no foes, as netconvert builds it by
     default: the inner lane's internal lane turns within 2.6 m (radius ~1.6 m)."""
-    import subprocess
-
-    import sumo
-
-    (folder / "n.nod.xml").write_text('<nodes><node id="A" x="0" y="0"/><node id="B" '
-                                      'x="150" y="0"/><node id="C" x="150" y="150"/></nodes>')
-    (folder / "n.edg.xml").write_text(
-        '<edges><edge id="AB" from="A" to="B" numLanes="2" speed="16"/>'
-        '<edge id="BC" from="B" to="C" numLanes="2" speed="16"/></edges>')
-    net = folder / "bend.net.xml"
-    subprocess.run([f"{sumo.SUMO_HOME}/bin/netconvert", "-n", str(folder / "n.nod.xml"),
-                    "-e", str(folder / "n.edg.xml"), "-o", str(net), "--no-turnarounds"],
-                   check=True, capture_output=True)
-    return net
+    return netconvert(folder, '<node id="A" x="0" y="0"/><node id="B" x="150" y="0"/>'
+                              '<node id="C" x="150" y="150"/>',
+                      '<edge id="AB" from="A" to="B" numLanes="2" speed="16"/>'
+                      '<edge id="BC" from="B" to="C" numLanes="2" speed="16"/>', name="bend")
 
 
 def test_turn_radius_of_a_polyline():

@@ -34,7 +34,10 @@ class SumoNetwork:
     lane_tls: (L,) int32 index into ``tls_ids`` (−1: no signal).  lane_link: (L,) int32
     index into that traffic light's state string.  edge_lanes: edge id → its lane indices.
     via_lanes: (from edge, to edge) → the junction lanes connecting them.
-    lane_width: (L,) float64 lane widths (m).  path: the file.
+    lane_width: (L,) float64 lane widths (m).  path: the file.  lefthand: traffic keeps
+    left (``<net lefthand="true">``): lane 0 is an edge's leftmost lane and SUMO's "left"
+    neighbours (``getLeftFollowers``, ``getNeighbors``) are geometrically on the right,
+    while lateral places and blinkers stay geometric (``tests/test_sumo_facts.py``).
     """
 
     roadmap: RoadMap
@@ -45,6 +48,7 @@ class SumoNetwork:
     via_lanes: dict[tuple[str, str], tuple[int, ...]]
     lane_width: np.ndarray
     path: str
+    lefthand: bool = False
 
 
 _SIGNAL_CHARS = {"r": SignalState.RED, "u": SignalState.RED, "y": SignalState.YELLOW,
@@ -192,7 +196,17 @@ def _assemble(net, edges: list, lanes: list, path: Path) -> SumoNetwork:
     tls_ids, lane_tls, lane_link = _signals(lanes, index, out)
     roadmap = RoadMap.from_polylines(out.polys, out.kinds, out.lanes, [ln.getID() for ln in lanes])
     return SumoNetwork(roadmap, lane_tls, lane_link, tuple(tls_ids), *_topology(lanes, index),
-                       np.array([ln.getWidth() for ln in lanes]), str(path))
+                       np.array([ln.getWidth() for ln in lanes]), str(path), _lefthand(path))
+
+
+def _lefthand(path: Path) -> bool:
+    """Whether the network file's ``<net>`` element says ``lefthand="true"``."""
+    import xml.etree.ElementTree as ET
+
+    for _, element in ET.iterparse(path, events=("start",)):
+        if element.tag == "net":
+            return element.get("lefthand", "false").lower() in ("true", "1")
+    return False
 
 
 def _topology(lanes: list, index: dict[str, int]) -> tuple[dict, dict]:

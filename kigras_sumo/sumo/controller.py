@@ -151,7 +151,7 @@ class KigrasController:
         sides = reaching_sides(self.sim, vids, [self.driven[v].width for v in vids],
                                self._lane_width)
         caps = follow_caps(self.sim, sides, lambda v: float(self.driven[v].state[3]),
-                           set(self.driven))
+                           set(self.driven), self.net.lefthand)
         self.counters.shadow_holds += hold_caps(self.sim, caps, hold_s)
 
     # -- selection, history and takeover ----------------------------------------------
@@ -294,9 +294,9 @@ class KigrasController:
         leaders and the fence."""
         steps = [self.driven[v].route_step for v in vids] if self.takeover.lane_end_s else None
         leaders = sumo_leaders(self.sim, vids, world, index, steps, self.guard.decel,
-                               (self._links, self._leads_to))
+                               (self._links, self._leads_to), self.net.lefthand)
         widths = [self.driven[v].width for v in vids]
-        fence = (carriageway_fence(self.sim, vids, widths, self._carriage)
+        fence = (carriageway_fence(self.sim, vids, widths, self._carriage, self.net.lefthand)
                  if self.guard.lane_fence else None)
         view, look = self.decider.first_look(first_look, view_of, self.guard, self.vocab,
                                              leaders, fence)

@@ -15,7 +15,8 @@ from kigras_sumo.sumo.world import lane_end, lane_leaders, lateral_room, speed_l
 
 
 def sumo_leaders(sim, vids: list[str], world, index: dict[str, int], route_steps: list | None,
-                 decel: float, caches: tuple[dict, dict]) -> tuple[np.ndarray, np.ndarray]:
+                 decel: float, caches: tuple[dict, dict], lefthand: bool = False
+                 ) -> tuple[np.ndarray, np.ndarray]:
     """Gap (m) and speed (m/s) of what each of ``vids`` must stop for beyond its tokens:
     its SUMO lane leader, red lights, give-way lines (for SUMO's foes and, by the links,
     for learned ones) and — ``route_steps`` given (each vehicle's current and next route
@@ -28,18 +29,18 @@ def sumo_leaders(sim, vids: list[str], world, index: dict[str, int], route_steps
         end = lane_end(sim, v, step, leads_to)
         if end < give.get(v, np.inf):
             give[v] = end
-    return lane_leaders(sim, vids, world, index, decel=decel, give_way=give)
+    return lane_leaders(sim, vids, world, index, decel=decel, give_way=give, lefthand=lefthand)
 
 
-def carriageway_fence(sim, vids: list[str], widths: list[float], cache: dict
-                      ) -> tuple[np.ndarray, ...]:
+def carriageway_fence(sim, vids: list[str], widths: list[float], cache: dict,
+                      lefthand: bool = False) -> tuple[np.ndarray, ...]:
     """(room left, room right, heading to the lane, lane curvature), (B,) each in m, m,
     rad and 1/m, of the boxes of ``vids`` (``widths`` m) to their carriageway's edges (inf
     where unknown); ``cache``: kept by the caller (:func:`world.lateral_room`)."""
     rows = []
     for v, width in zip(vids, widths, strict=True):
         try:
-            rows.append(lateral_room(sim, v, width, cache))
+            rows.append(lateral_room(sim, v, width, cache, lefthand))
         except Exception:  # noqa: BLE001 - no fence known for this one
             rows.append((np.inf, np.inf, 0.0, 0.0))
     return tuple(np.array(c, dtype=np.float64).reshape(len(vids)) for c in zip(*rows, strict=True))

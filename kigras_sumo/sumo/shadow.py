@@ -48,16 +48,17 @@ def reaching_sides(sim, vids: list[str], widths: list[float], lane_widths: dict
 
 
 def follow_caps(sim, sides: list[tuple[str, int]], speed_of: Callable[[str], float],
-                learned: set[str]) -> dict[str, float]:
+                learned: set[str], lefthand: bool = False) -> dict[str, float]:
     """Follower → the speed (m/s) it keeps behind the learned cars of ``sides``
     (:func:`reaching_sides`) that reach into its lane, for the SUMO-driven followers
     (not in ``learned``) whose own model would keep them no faster than they drive now
     (within CAP_SLACK);
     ``speed_of``: a learned car's speed (m/s). Followers beside a car (no gap) are left
-    to it: braking cannot undo an overlap."""
+    to it: braking cannot undo an overlap. ``lefthand``: the network's — SUMO's "left"
+    followers are those of the higher-index lane, on the right where traffic keeps left."""
     caps: dict[str, float] = {}
     for vid, side in sides:
-        followers = (sim.vehicle.getLeftFollowers(vid) if side > 0
+        followers = (sim.vehicle.getLeftFollowers(vid) if (side > 0) != lefthand
                      else sim.vehicle.getRightFollowers(vid))
         lead_speed, lead_decel = speed_of(vid), sim.vehicle.getDecel(vid)
         for other, gap in followers:  # gap: bumper to bumper less the follower's minGap

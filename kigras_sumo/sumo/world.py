@@ -140,7 +140,8 @@ CURVE_AHEAD_M = 5.0  # the lane's curvature is read over this much of it ahead
 
 def lane_leaders(sim, vids: list[str], world: WorldState, index: dict[str, int],
                  lookahead_m: float = 200.0, decel: float = 4.5,
-                 give_way: dict[str, float] | None = None) -> tuple[np.ndarray, np.ndarray]:
+                 give_way: dict[str, float] | None = None, lefthand: bool = False
+                 ) -> tuple[np.ndarray, np.ndarray]:
     """Bumper-to-bumper gap (m) and speed (m/s, from ``world`` at rows ``index``) of each
     vehicle's leader along its lanes — SUMO's getLeader, whose distance excludes the
     follower's minGap —; inf / 0 where there is none within ``lookahead_m``.
@@ -150,7 +151,8 @@ def lane_leaders(sim, vids: list[str], world: WorldState, index: dict[str, int],
     lane before a junction where it must give way (SUMO's right of way, getJunctionFoes)
     to a foe that would reach their conflict point before the vehicle has cleared it —
     ``give_way``: those distances for learned foes, which getJunctionFoes does not see
-    (:mod:`kigras_sumo.sumo.right_of_way`)."""
+    (:mod:`kigras_sumo.sumo.right_of_way`). ``lefthand``: the network's
+    (:class:`~kigras_sumo.data.sumo_network.SumoNetwork`), for :func:`merging_leader`."""
     gap, speed = np.full(len(vids), np.inf), np.zeros(len(vids))
     speed_of = speed_lookup(world, index)
     length_of = lambda vid: (float(world.length[index[vid]]) if vid in index  # noqa: E731
@@ -167,7 +169,7 @@ def lane_leaders(sim, vids: list[str], world: WorldState, index: dict[str, int],
                        (give_way or {}).get(v, np.inf))
             if stop < gap[k]:
                 gap[k], speed[k] = stop, 0.0
-            merge, merge_speed = merging_leader(sim, v, learned, speed_of, v_own)
+            merge, merge_speed = merging_leader(sim, v, learned, speed_of, v_own, lefthand)
             if merge < gap[k]:
                 gap[k], speed[k] = merge, merge_speed
         except Exception:  # noqa: BLE001 - no lane leader known for this one
@@ -201,7 +203,7 @@ MERGE_DECEL = 3.0  # … if letting it in needs no harder braking than this (m/s
 
 
 def merging_leader(sim, vid: str, learned: set[str], speed_of: Callable[[str], float],
-                   v_own: float) -> tuple[float, float]:
+                   v_own: float, lefthand: bool = False) -> tuple[float, float]:
     """Gap (m, bumper to bumper) and speed (m/s) of the nearest SUMO-driven vehicle ahead
     in a lane beside ``vid``'s (at ``v_own`` m/s), at most MERGE_REACH_M ahead, whose
     blinker says it wants into ``vid``'s lane and which ``vid`` can let in braking at most
@@ -209,9 +211,13 @@ def merging_leader(sim, vid: str, learned: set[str], speed_of: Callable[[str], f
     Without it, learned cars closed every gap of the freeway's weave: SUMO's cars that
     had to change lanes for their exit reached the lane's end and stood there, and the
     queue behind them never cleared. Without the braking bound, learned cars braked hard
-    for cars blinking beside them and SUMO's followers ran into them."""
+    for cars blinking beside them and SUMO's followers ran into them. ``lefthand``: SUMO's
+    higher-index ("left") neighbours are on the right there, and blinkers are geometric."""
     best, best_speed = np.inf, 0.0
-    for mode, wants in ((0b010, 0b01), (0b011, 0b10)):  # left leaders blinking right, …
+    # getNeighbors 0b010: the leaders on the higher-index side, 0b011: on the lower; in a
+    # right-hand network those on the left blink right (0b01) to come in, and vice versa
+    pairs = ((0b010, 0b10), (0b011, 0b01)) if lefthand else ((0b010, 0b01), (0b011, 0b10))
+    for mode, wants in pairs:
         for other, dist in sim.vehicle.getNeighbors(vid, mode):
             if other in learned or not sim.vehicle.getSignals(other) & wants:
                 continue
@@ -311,14 +317,15 @@ def lane_reach(sim, vid: str, lane: str, width: float, lane_widths: dict[str, fl
     return abs(lateral) + 0.5 * width - 0.5 * lane_widths[lane], 1 if lateral >= 0 else -1
 
 
-def lateral_room(sim, vid: str, width: float, cache: dict
+def lateral_room(sim, vid: str, width: float, cache: dict, lefthand: bool = False
                  ) -> tuple[float, float, float, float]:
     """Room (m) between the left / right side of ``vid``'s box (``width`` m) and the edges
     of its carriageway — the lanes of its edge that admit its vehicle class —, its
     heading relative to its lane (rad, + left) and the lane's curvature over the next
     CURVE_AHEAD_M (1/m, + left; 0 where the lane ends sooner). (inf, inf, 0, 0) inside a
     junction, on no lane or turned more than 60° from it. ``cache``: a dict the caller
-    keeps (per lane: the carriageway's extent left and right of the lane's centre)."""
+    keeps (per lane: the carriageway's extent left and right of the lane's centre);
+    ``lefthand``: the network's (lane 0 is the leftmost there)."""
     lane = sim.vehicle.getLaneID(vid)
     if not lane or lane.startswith(":"):
         return np.inf, np.inf, 0.0, 0.0
@@ -329,7 +336,7 @@ def lateral_room(sim, vid: str, width: float, cache: dict
         return np.inf, np.inf, 0.0, 0.0
     key = (lane, sim.vehicle.getVehicleClass(vid))
     if key not in cache:
-        cache[key] = (*_carriageway(sim, lane, key[1]), sim.lane.getLength(lane))
+        cache[key] = (*_carriageway(sim, lane, key[1], lefthand), sim.lane.getLength(lane))
     left, right, length = cache[key]
     curvature = 0.0
     if pos + CURVE_AHEAD_M < length:
@@ -345,9 +352,11 @@ def _wrap(angle: float) -> float:
     return math.remainder(angle, 2.0 * math.pi)
 
 
-def _carriageway(sim, lane: str, vclass: str) -> tuple[float, float]:
+def _carriageway(sim, lane: str, vclass: str, lefthand: bool = False) -> tuple[float, float]:
     """How far the lanes of ``lane``'s edge that admit ``vclass`` and adjoin it reach
-    left and right of its centre line (m)."""
+    left and right of its centre line (m). Lane indices rise to the left, or to the right
+    where traffic keeps left (``lefthand``: measured, a 3-lane road with its fence
+    mirrored: 29 collisions in 384 driven km in 5 min, none on its right-hand twin)."""
     edge, index = lane.rsplit("_", 1)
     i = int(index)
     n = sim.edge.getLaneNumber(edge)
@@ -363,4 +372,5 @@ def _carriageway(sim, lane: str, vclass: str) -> tuple[float, float]:
     while hi < n - 1 and admits(hi + 1):
         hi += 1
     half = 0.5 * widths[i]
-    return half + sum(widths[i + 1:hi + 1]), half + sum(widths[lo:i])
+    higher, lower = half + sum(widths[i + 1:hi + 1]), half + sum(widths[lo:i])
+    return (lower, higher) if lefthand else (higher, lower)
