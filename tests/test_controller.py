@@ -372,3 +372,30 @@ def test_a_driven_cars_state_and_action_are_its_row_of_the_fleet():
     assert fleet.actions[2].tolist() == [0.5, -0.1] and not fleet.states[[0, 1, 3]].any()
     fleet.states[[2]] = 0.0  # the controller's integration writes the rows in place
     assert car.state.tolist() == [0.0] * 4
+
+
+def test_a_car_sumo_left_on_an_edge_but_no_lane_is_removed_not_stepped(monkeypatch):
+    """moveToXY can leave a car on a junction's internal edge with no lane (traced on a
+    random netgenerate network: road ':359_0', lane '', position invalid), and SUMO's next
+    step then crashes; only remove() repairs it. Here getLaneID answers '' for one driven
+    car as SUMO did there: the car leaves the simulation, counted, and the others drive on."""
+    import libsumo
+    from sumo_helpers import sumo_on
+
+    with sumo_on("freeway") as (sim, controllers):
+        sim.route.add("r", ["AB", "BC", "CD"])
+        for k in range(3):
+            sim.vehicle.add(f"car{k}", "r", departLane=str(k), departPos="50", departSpeed="20")
+        ctl = attach(sim, _model(), fraction=1.0, junctions="kigras")
+        controllers.append(ctl)
+        for _ in range(20):
+            sim.simulationStep()
+        assert "car1" in ctl.driven
+        real = libsumo.vehicle.getLaneID
+        monkeypatch.setattr(libsumo.vehicle, "getLaneID",
+                            lambda vid: "" if vid == "car1" else real(vid))
+        sim.simulationStep()
+        monkeypatch.undo()
+        sim.simulationStep()
+        assert "car1" not in sim.vehicle.getIDList() and ctl.counters.releases["broken"] == 1
+        assert {"car0", "car2"} <= set(ctl.driven) and ctl.counters.errors == 0

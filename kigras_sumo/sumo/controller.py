@@ -321,6 +321,9 @@ class KigrasController:
         caches = (self._lane_width, self._leads_to)
         for vid, car in list(self.driven.items()):
             lane = self.sim.vehicle.getLaneID(vid)
+            if not lane and self.sim.vehicle.getRoadID(vid):
+                self._remove_broken(vid)
+                continue
             edge = edge_of(lane)
             try:  # on the rest of its route: where (no slice of the route every step)
                 car.route_index = car.route.index(edge, car.route_index)
@@ -334,6 +337,18 @@ class KigrasController:
                     self.sim, vid, car.route_step, self._handoff, lane,
                     self.takeover.fork_m) < handoff_distance(float(car.state[3])):
                 self.hand_off(vid, handed_on(self._handoff, lane, car.route_step))
+
+    def _remove_broken(self, vid: str) -> None:
+        """``moveToXY`` left ``vid`` on an edge but on none of its lanes (a junction's
+        internal edge whose lanes part: road ``:359_0``, lane ``''``, position invalid) and
+        SUMO's next step would crash on it — a segmentation fault inside
+        ``simulationStep``, traced on a random netgenerate network (thirtieth session);
+        no call but ``remove`` repairs it. It leaves the simulation (release ``broken``)."""
+        try:
+            self.sim.vehicle.remove(vid)
+        except Exception:  # noqa: BLE001 - gone already
+            pass
+        self._forget(vid, "broken")
 
     def _paused_checks(self, present: set[str]) -> None:
         """Vehicles SUMO drives through a junction: gone (arrived or removed), or on their
