@@ -316,20 +316,13 @@ def _run_run(args: argparse.Namespace) -> int:
 
 
 def _step_length(args: argparse.Namespace) -> float:
-    """SUMO's step length for ``run`` (s): ``--step-length``, else 0.1 — said so on stderr
-    where the config asks for another (a user's config is otherwise silently overridden)."""
-    from kigras_sumo.constants import DT_LOG
-    from kigras_sumo.sumo.record import config_step_length
+    """SUMO's step length for ``run`` (s), the note on stderr where it is not the config's."""
+    from kigras_sumo.sumo.run import step_length_for
 
-    if getattr(args, "step_length", None) is not None:
-        if not args.step_length > 0.0:
-            raise DataError("--step-length", "must be positive (s)")
-        return args.step_length
-    asked = config_step_length(args.config)
-    if abs(asked - DT_LOG) > 1e-9:
-        print(f"{args.config}: stepping SUMO at {DT_LOG} s, not the config's {asked:g} s "
-              f"(--step-length {asked:g} to keep it)", file=sys.stderr)
-    return DT_LOG
+    step, note = step_length_for(args.config, getattr(args, "step_length", None))
+    if note:
+        print(note, file=sys.stderr)
+    return step
 
 
 def _print_run(s: dict) -> None:

@@ -41,7 +41,7 @@ from kigras_sumo.sumo.handback import hand_back, release_cause, retry_routes
 from kigras_sumo.sumo.handoff import conflict_ahead, handed_on, handoff_distance, may_take_over
 from kigras_sumo.sumo.listener import add_listener
 from kigras_sumo.sumo.shadow import follow_caps, hold_caps, reaching_sides
-from kigras_sumo.sumo.takeover import Counters, Driven, Fleet, TakeoverConfig, drivable
+from kigras_sumo.sumo.takeover import Counters, Driven, Fleet, TakeoverConfig, wanted
 from kigras_sumo.sumo.world import edge_of, read_agents, read_signals, route_mask
 from kigras_sumo.tokens import StaticMap
 
@@ -157,18 +157,8 @@ class KigrasController:
     # -- selection, history and takeover ----------------------------------------------
     def _wants(self, vid: str) -> bool:
         if vid not in self.selected:
-            sim, tk = self.sim, self.takeover
-            vtype = sim.vehicle.getTypeID(vid)
-            marked = bool(sim.vehicle.getParameter(vid, tk.param)
-                          or sim.vehicletype.getParameter(vtype, tk.param))
-            wanted = (vtype in tk.vtypes or marked
-                      or bool(self._pattern and self._pattern.search(vid))
-                      or self._rng.random() < tk.fraction)
-            if wanted and not drivable(vclass := sim.vehicle.getVehicleClass(vid)):
-                # after the draw: the other vehicles' draws do not depend on the classes
-                self.counters.undrivable[vclass] += 1
-                wanted = False
-            self.selected[vid] = wanted
+            self.selected[vid] = wanted(self.sim, vid, self.takeover, self._pattern,
+                                        self._rng, self.counters.undrivable)
         return self.selected[vid]
 
     def _select_new(self) -> set[str]:

@@ -22,11 +22,12 @@ from pathlib import Path
 from kigras_sumo.atomic import atomic_write
 from kigras_sumo.constants import DT_LOG
 from kigras_sumo.data.sumo_network import read_network
+from kigras_sumo.errors import DataError
 from kigras_sumo.guard import GuardConfig
 from kigras_sumo.sampling import SamplingConfig
 from kigras_sumo.sumo.controller import KigrasController, TakeoverConfig
 from kigras_sumo.sumo.listener import add_listener
-from kigras_sumo.sumo.record import network_of
+from kigras_sumo.sumo.record import config_step_length, network_of
 from kigras_sumo.sumo.stats import RunStats, trip_summary
 
 COLLISIONS = ["--collision.action", "warn", "--collision.check-junctions", "true",
@@ -81,6 +82,21 @@ def stop_on_interrupt() -> Iterator[StopRequest]:
         yield stop
     finally:
         signal.signal(signal.SIGINT, previous)
+
+
+def step_length_for(cfg: Path, asked: float | None) -> tuple[float, str | None]:
+    """SUMO's step length for a run (s): ``asked``, else DT_LOG whatever the config says —
+    with a note to say so where the config asks for another (a user's config is otherwise
+    overridden silently). Raises DataError for a step that is not positive."""
+    if asked is not None:
+        if not asked > 0.0:
+            raise DataError("--step-length", "must be positive (s)")
+        return asked, None
+    config = config_step_length(cfg)
+    if abs(config - DT_LOG) <= 1e-9:
+        return DT_LOG, None
+    return DT_LOG, (f"{cfg}: stepping SUMO at {DT_LOG} s, not the config's {config:g} s "
+                    f"(--step-length {config:g} to keep it)")
 
 
 def sumo_end(sim) -> float | None:

@@ -26,6 +26,24 @@ def drivable(vclass: str) -> bool:
     return vclass not in UNDRIVABLE_VCLASSES
 
 
+def wanted(sim, vid: str, takeover: TakeoverConfig, pattern, rng: np.random.Generator,
+           undrivable: Counter) -> bool:
+    """Whether the new vehicle ``vid`` is to be driven: of ``takeover.vtypes``, marked by
+    its own or its vType's ``takeover.param``, its id matching ``pattern`` (a compiled
+    regex or None) or drawn (``rng``, one draw per vehicle not chosen otherwise) — and of
+    a class the model drives (counted in ``undrivable`` by class where not; after the
+    draw, so that the other vehicles' draws do not depend on the classes)."""
+    vtype = sim.vehicle.getTypeID(vid)
+    marked = bool(sim.vehicle.getParameter(vid, takeover.param)
+                  or sim.vehicletype.getParameter(vtype, takeover.param))
+    chosen = (vtype in takeover.vtypes or marked or bool(pattern and pattern.search(vid))
+              or rng.random() < takeover.fraction)
+    if chosen and not drivable(vclass := sim.vehicle.getVehicleClass(vid)):
+        undrivable[vclass] += 1
+        return False
+    return chosen
+
+
 @dataclass(frozen=True)
 class TakeoverConfig:
     """Who is driven: a seeded ``fraction`` of vehicles, vehicles of ``vtypes``, ids matching
