@@ -374,11 +374,13 @@ def test_a_driven_cars_state_and_action_are_its_row_of_the_fleet():
     assert car.state.tolist() == [0.0] * 4
 
 
-def test_a_car_sumo_left_on_an_edge_but_no_lane_is_removed_not_stepped(monkeypatch):
+def test_a_car_sumo_left_on_an_internal_edge_but_no_lane_is_removed_not_stepped(monkeypatch):
     """moveToXY can leave a car on a junction's internal edge with no lane (traced on a
     random netgenerate network: road ':359_0', lane '', position invalid), and SUMO's next
-    step then crashes; only remove() repairs it. Here getLaneID answers '' for one driven
-    car as SUMO did there: the car leaves the simulation, counted, and the others drive on."""
+    step then crashes; only remove() repairs it. Here getRoadID and getLaneID answer so for
+    one driven car for a step, as SUMO did there: the car leaves the simulation, counted,
+    and the others drive on. (Off the road, on a normal edge with no lane, a car is
+    released as before: test_a_vehicle_driven_off_the_road_is_released_and_counted.)"""
     import libsumo
     from sumo_helpers import sumo_on
 
@@ -391,9 +393,11 @@ def test_a_car_sumo_left_on_an_edge_but_no_lane_is_removed_not_stepped(monkeypat
         for _ in range(20):
             sim.simulationStep()
         assert "car1" in ctl.driven
-        real = libsumo.vehicle.getLaneID
+        lane, road = libsumo.vehicle.getLaneID, libsumo.vehicle.getRoadID
         monkeypatch.setattr(libsumo.vehicle, "getLaneID",
-                            lambda vid: "" if vid == "car1" else real(vid))
+                            lambda vid: "" if vid == "car1" else lane(vid))
+        monkeypatch.setattr(libsumo.vehicle, "getRoadID",
+                            lambda vid: ":B_0" if vid == "car1" else road(vid))
         sim.simulationStep()
         monkeypatch.undo()
         sim.simulationStep()

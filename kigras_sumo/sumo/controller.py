@@ -311,9 +311,9 @@ class KigrasController:
         caches = (self._lane_width, self._leads_to)
         for vid, car in list(self.driven.items()):
             lane = self.sim.vehicle.getLaneID(vid)
-            if not lane and self.sim.vehicle.getRoadID(vid):
-                self._remove_broken(vid)
-                continue
+            if not lane and self.sim.vehicle.getRoadID(vid).startswith(":"):
+                self._remove_broken(vid)  # (on a normal edge with no lane: off the road,
+                continue  # release_cause's lost_lane; SUMO steps that state unharmed)
             edge = edge_of(lane)
             try:  # on the rest of its route: where (no slice of the route every step)
                 car.route_index = car.route.index(edge, car.route_index)
@@ -329,9 +329,9 @@ class KigrasController:
                 self.hand_off(vid, handed_on(self._handoff, lane, car.route_step))
 
     def _remove_broken(self, vid: str) -> None:
-        """``moveToXY`` left ``vid`` on an edge but on none of its lanes (a junction's
-        internal edge whose lanes part: road ``:359_0``, lane ``''``, position invalid) and
-        SUMO's next step would crash on it — a segmentation fault inside
+        """``moveToXY`` left ``vid`` on a junction's internal edge but on none of its lanes
+        (road ``:359_0``, lane ``''``, position invalid) and SUMO's next step would crash
+        on it — a segmentation fault inside
         ``simulationStep``, traced on a random netgenerate network (thirtieth session);
         no call but ``remove`` repairs it. It leaves the simulation (release ``broken``)."""
         try:
