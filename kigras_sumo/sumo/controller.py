@@ -331,9 +331,9 @@ class KigrasController:
     def _remove_broken(self, vid: str) -> None:
         """``moveToXY`` left ``vid`` on a junction's internal edge but on none of its lanes
         (road ``:359_0``, lane ``''``, position invalid) and SUMO's next step would crash
-        on it — a segmentation fault inside
-        ``simulationStep``, traced on a random netgenerate network (thirtieth session);
-        no call but ``remove`` repairs it. It leaves the simulation (release ``broken``)."""
+        on it — a segmentation fault inside ``simulationStep``, traced on a random
+        netgenerate network (thirtieth session; ``tools/replay_calls.py``); no call but
+        ``remove`` repairs it. It leaves the simulation (release ``broken``)."""
         try:
             self.sim.vehicle.remove(vid)
         except Exception:  # noqa: BLE001 - gone already

@@ -230,4 +230,3 @@ def turn_radius(xy: np.ndarray, length: float) -> float:
     heading = np.arctan2(d[:, 1], d[:, 0])
     turn = float(np.abs(np.angle(np.exp(1j * np.diff(heading)))).sum())
     return length / turn if turn > math.radians(10.0) else math.inf
-
