@@ -37,7 +37,7 @@ class SumoNetwork:
     lane_width: (L,) float64 lane widths (m).  path: the file.  lefthand: traffic keeps
     left (``<net lefthand="true">``): lane 0 is an edge's leftmost lane and SUMO's "left"
     neighbours (``getLeftFollowers``, ``getNeighbors``) are geometrically on the right,
-    while lateral places and blinkers stay geometric (``tests/test_sumo_facts.py``).
+    while lateral places and blinkers stay geometric (``tests/test_lefthand.py``).
     """
 
     roadmap: RoadMap

@@ -66,8 +66,8 @@ def conflict_ahead(sim, vid: str, route_step: tuple[str, str] | None, caches: di
         return np.inf
     if lane.startswith(":"):
         return 0.0
-    return min(_lane_conflict(sim, vid, route_step, caches, lane, fork_m),
-               stop_ahead(sim, vid))
+    dist = _lane_conflict(sim, vid, route_step, caches, lane, fork_m)
+    return min(dist, stop_ahead(sim, vid)) if dist > 0.0 else dist
 
 
 def stop_ahead(sim, vid: str) -> float:
