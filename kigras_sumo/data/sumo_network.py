@@ -200,12 +200,16 @@ def _assemble(net, edges: list, lanes: list, path: Path) -> SumoNetwork:
 
 
 def _lefthand(path: Path) -> bool:
-    """Whether the network file's ``<net>`` element says ``lefthand="true"``."""
+    """Whether the network file's ``<net>`` element says ``lefthand="true"`` (the file
+    plain or gzipped, ``.net.xml.gz``, as sumolib and SUMO read it)."""
     import xml.etree.ElementTree as ET
 
-    for _, element in ET.iterparse(path, events=("start",)):
-        if element.tag == "net":
-            return element.get("lefthand", "false").lower() in ("true", "1")
+    from sumolib.miscutils import openz
+
+    with openz(str(path), "rb") as f:
+        for _, element in ET.iterparse(f, events=("start",)):
+            if element.tag == "net":
+                return element.get("lefthand", "false").lower() in ("true", "1")
     return False
 
 

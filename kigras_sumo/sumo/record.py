@@ -62,6 +62,18 @@ def network_of(cfg: Path) -> Path:
     return net
 
 
+def start_sumo(sim, cmd: list[str], cfg: Path) -> None:
+    """``sim.start(cmd)`` (libsumo or traci); a configuration SUMO refuses (an option this
+    binary lacks, such as sumo-gui's ``osg-view``; a route file that fails to load) raises
+    DataError naming ``cfg`` — SUMO has printed its own reason on stderr already."""
+    try:
+        sim.start(cmd)
+    except Exception as e:  # libsumo: TraCIException; traci: FatalTraCIError
+        why = str(e).strip().rstrip(".") or type(e).__name__
+        raise DataError(cfg, f"SUMO could not load it, for the reason SUMO printed above "
+                             f"({why})") from None
+
+
 def config_step_length(cfg: Path) -> float:
     """The step length (s) a .sumocfg asks for: its ``<time><step-length>``, or SUMO's
     default of 1 s. (A config :func:`network_of` has read already; an unreadable value
@@ -129,7 +141,7 @@ def record(cfg: Path, out_dir: Path, rc: RecordConfig = RecordConfig(),
     cfg = Path(cfg)
     net = read_network(network_of(cfg))
     site = cfg.name.removesuffix(".sumocfg")
-    sim.start(sumo_command(cfg, rc))
+    start_sumo(sim, sumo_command(cfg, rc), cfg)
     written: list[Path] = []
     try:
         if rc.sigma is not None:

@@ -27,7 +27,7 @@ from kigras_sumo.guard import GuardConfig
 from kigras_sumo.sampling import SamplingConfig
 from kigras_sumo.sumo.controller import KigrasController, TakeoverConfig
 from kigras_sumo.sumo.listener import add_listener
-from kigras_sumo.sumo.record import config_step_length, network_of
+from kigras_sumo.sumo.record import config_step_length, network_of, start_sumo
 from kigras_sumo.sumo.stats import RunStats, trip_summary
 
 COLLISIONS = ["--collision.action", "warn", "--collision.check-junctions", "true",
@@ -127,7 +127,7 @@ def run(cfg: Path, out: Path, model, takeover: TakeoverConfig, end: float | None
     net = read_network(network_of(cfg))
     if gui:
         import traci as sim  # noqa: F811 - sumo-gui needs traci
-    sim.start(run_command(cfg, out, takeover.seed, end, gui, fcd, sublane, step_length))
+    start_sumo(sim, run_command(cfg, out, takeover.seed, end, gui, fcd, sublane, step_length), cfg)
     end = sumo_end(sim)
     if on_span is not None:
         on_span(sim.simulation.getTime(), end)
