@@ -75,3 +75,72 @@ def test_a_config_sumo_refuses_is_one_line_naming_it(tmp_path, capsys):
     libsumo.start(["sumo", "-n", str(NET), "--no-step-log", "true"])
     libsumo.simulationStep()
     libsumo.close()
+
+
+# A road through an unregulated junction B (no right-of-way logic: SUMO's tools/game/grid6
+# has fourteen), a side road joining there, a priority junction C behind it.
+UNREGULATED_NODES = ('<node id="A" x="0" y="0"/><node id="B" x="200" y="0" type="unregulated"/>'
+                     '<node id="C" x="230" y="0"/><node id="D" x="400" y="0"/>'
+                     '<node id="S" x="200" y="-100"/><node id="S2" x="230" y="-100"/>')
+UNREGULATED_EDGES = ('<edge id="AB" from="A" to="B"/><edge id="BC" from="B" to="C"/>'
+                     '<edge id="CD" from="C" to="D"/><edge id="SB" from="S" to="B"/>'
+                     '<edge id="S2C" from="S2" to="C"/>')
+_FOES = """
+import sys, libsumo
+from kigras_sumo.data.sumo_network import read_network
+from kigras_sumo.sumo.right_of_way import foe_lookahead
+net, guarded = sys.argv[1], sys.argv[2] == "guarded"
+ends = read_network(net).no_foe_logic
+assert ends == {"AB", "SB"}, ends
+libsumo.start(["sumo", "-n", net, "--no-step-log", "true", "--no-warnings", "true"])
+libsumo.route.add("r", ["AB", "BC", "CD"])
+for k, pos in enumerate(range(100, 196, 8)):  # 0–96 m before B, 8 m apart: all inserted
+    libsumo.vehicle.add(f"v{k}", "r", departPos=str(pos), departSpeed="0")
+libsumo.simulationStep()
+assert len(libsumo.vehicle.getIDList()) == 12
+for v in sorted(libsumo.vehicle.getIDList(), key=libsumo.vehicle.getLanePosition)[::-1]:
+    lane = libsumo.vehicle.getLaneID(v)
+    reach = foe_lookahead(libsumo, v, lane, 50.0, ends) if guarded else 50.0
+    if reach > 0:
+        libsumo.vehicle.getJunctionFoes(v, reach)
+print("answered")
+"""
+
+
+def _foes_child(net: Path, mode: str):
+    import subprocess
+    import sys
+
+    return subprocess.run([sys.executable, "-c", _FOES, str(net), mode], capture_output=True,
+                          text=True, timeout=120)
+
+
+def test_getjunctionfoes_crashes_before_an_unregulated_junction_but_not_within_our_reach(
+        tmp_path):
+    """The SUMO fact (libsumo 1.28): ``getJunctionFoes(v, 50)`` with an unregulated junction
+    within 50 m along the route is a segmentation fault of the whole process (grid6 died so
+    at 0 s with learned cars); :func:`foe_lookahead` stops short of it — cars every 8 m
+    from 96 to 0 m before it, each asked, the nearest first, in a child process."""
+    net = netconvert(tmp_path, UNREGULATED_NODES, UNREGULATED_EDGES)
+    bare = _foes_child(net, "bare")
+    assert bare.returncode == -11, (bare.returncode, bare.stderr[-500:])  # SIGSEGV
+    ours = _foes_child(net, "guarded")
+    assert ours.returncode == 0 and "answered" in ours.stdout, ours.stderr[-500:]
+
+
+def test_learned_cars_with_the_guard_drive_through_an_unregulated_junction(tmp_path):
+    net = netconvert(tmp_path, UNREGULATED_NODES, UNREGULATED_EDGES)
+    routes = tmp_path / "r.rou.xml"
+    routes.write_text('<routes><route id="main" edges="AB BC CD"/><route id="side" '
+                      'edges="SB BC CD"/><flow id="m" route="main" begin="0" end="40" '
+                      'period="3"/><flow id="s" route="side" begin="0" end="40" period="5"/>'
+                      '</routes>')
+    cfg = tmp_path / "u.sumocfg"
+    cfg.write_text(f'<configuration><input><net-file value="{net}"/><route-files '
+                   f'value="{routes}"/></input><time><end value="60"/></time></configuration>')
+    from kigras_sumo.guard import GuardConfig
+
+    s = run(cfg, tmp_path / "out", _model(), TakeoverConfig(fraction=1.0), fcd=False,
+            guard=GuardConfig())
+    assert s["simulated_s"] == pytest.approx(60.0) and s["vehicles_driven"] > 5
+    assert s["decisions"] > 0 and s["controller_errors"] == 0

@@ -38,6 +38,9 @@ class SumoNetwork:
     left (``<net lefthand="true">``): lane 0 is an edge's leftmost lane and SUMO's "left"
     neighbours (``getLeftFollowers``, ``getNeighbors``) are geometrically on the right,
     while lateral places and blinkers stay geometric (``tests/test_lefthand.py``).
+    no_foe_logic: the edges that end at a junction without right-of-way logic (types in
+    NO_FOE_LOGIC), before which libsumo's ``getJunctionFoes`` crashes
+    (:func:`kigras_sumo.sumo.right_of_way.foe_lookahead`).
     """
 
     roadmap: RoadMap
@@ -49,6 +52,13 @@ class SumoNetwork:
     lane_width: np.ndarray
     path: str
     lefthand: bool = False
+    no_foe_logic: frozenset[str] = frozenset()
+
+
+# Junction types with no right-of-way logic: libsumo 1.28's vehicle.getJunctionFoes(v, d)
+# segfaults when one lies within d along v's route (measured: tests/test_user_configs.py;
+# SUMO's own tools/game/grid6 has them), every other type measured answers.
+NO_FOE_LOGIC = ("unregulated", "traffic_light_unregulated")
 
 
 _SIGNAL_CHARS = {"r": SignalState.RED, "u": SignalState.RED, "y": SignalState.YELLOW,
@@ -196,7 +206,9 @@ def _assemble(net, edges: list, lanes: list, path: Path) -> SumoNetwork:
     tls_ids, lane_tls, lane_link = _signals(lanes, index, out)
     roadmap = RoadMap.from_polylines(out.polys, out.kinds, out.lanes, [ln.getID() for ln in lanes])
     return SumoNetwork(roadmap, lane_tls, lane_link, tuple(tls_ids), *_topology(lanes, index),
-                       np.array([ln.getWidth() for ln in lanes]), str(path), _lefthand(path))
+                       np.array([ln.getWidth() for ln in lanes]), str(path), _lefthand(path),
+                       frozenset(e.getID() for e in edges if e.getFunction() == ""
+                                 and e.getToNode().getType() in NO_FOE_LOGIC))
 
 
 def _lefthand(path: Path) -> bool:

@@ -284,7 +284,8 @@ class KigrasController:
         leaders and the fence."""
         steps = [self.driven[v].route_step for v in vids] if self.takeover.lane_end_s else None
         leaders = sumo_leaders(self.sim, vids, world, index, steps, self.guard.decel,
-                               (self._links, self._leads_to), self.net.lefthand)
+                               (self._links, self._leads_to), self.net.lefthand,
+                               self.net.no_foe_logic)
         widths = [self.driven[v].width for v in vids]
         fence = (carriageway_fence(self.sim, vids, widths, self._carriage, self.net.lefthand)
                  if self.guard.lane_fence else None)

@@ -15,13 +15,14 @@ from kigras_sumo.sumo.world import lane_end, lane_leaders, lateral_room, speed_l
 
 
 def sumo_leaders(sim, vids: list[str], world, index: dict[str, int], route_steps: list | None,
-                 decel: float, caches: tuple[dict, dict], lefthand: bool = False
-                 ) -> tuple[np.ndarray, np.ndarray]:
+                 decel: float, caches: tuple[dict, dict], lefthand: bool = False,
+                 no_foe_logic: frozenset[str] = frozenset()) -> tuple[np.ndarray, np.ndarray]:
     """Gap (m) and speed (m/s) of what each of ``vids`` must stop for beyond its tokens:
     its SUMO lane leader, red lights, give-way lines (for SUMO's foes and, by the links,
     for learned ones) and — ``route_steps`` given (each vehicle's current and next route
     edge) — the end of a lane that does not lead on along its route: SUMO's drivers
-    wait there. ``caches``: junction links and lane → next edges, kept by the caller."""
+    wait there. ``caches``: junction links and lane → next edges, kept by the caller;
+    ``lefthand``, ``no_foe_logic``: the network's (:func:`world.lane_leaders`)."""
     links, leads_to = caches
     give = learned_give_way(sim, approaches(sim, vids, speed_lookup(world, index), links),
                             links)
@@ -29,7 +30,8 @@ def sumo_leaders(sim, vids: list[str], world, index: dict[str, int], route_steps
         end = lane_end(sim, v, step, leads_to)
         if end < give.get(v, np.inf):
             give[v] = end
-    return lane_leaders(sim, vids, world, index, decel=decel, give_way=give, lefthand=lefthand)
+    return lane_leaders(sim, vids, world, index, decel=decel, give_way=give, lefthand=lefthand,
+                        no_foe_logic=no_foe_logic)
 
 
 def carriageway_fence(sim, vids: list[str], widths: list[float], cache: dict,

@@ -77,18 +77,48 @@ def must_wait(foe_dist: float, foe_speed: float, clear_dist: float, speed: float
             < clear_dist / max(speed, CLEAR_SPEED) + GIVE_WAY_MARGIN_S)
 
 
+FOE_LOGIC_MARGIN_M = 1.0  # getJunctionFoes' reach stops this short of a junction without
+
+
+def foe_lookahead(sim, vid: str, lane: str, lookahead_m: float,
+                  no_foe_logic: frozenset[str]) -> float:
+    """How far ahead (m) ``getJunctionFoes`` may look for ``vid`` on ``lane``: ``lookahead_m``,
+    or short of the first junction on its route without right-of-way logic (the edges
+    ending at one: :attr:`SumoNetwork.no_foe_logic`), whose foes libsumo 1.28 segfaults
+    looking for (0: not at all). Junction lanes' lengths are not counted: the distance
+    read is at most the true one."""
+    if not no_foe_logic:
+        return lookahead_m
+    ahead = sim.lane.getLength(lane) - sim.vehicle.getLanePosition(vid)
+    route, at = sim.vehicle.getRoute(vid), sim.vehicle.getRouteIndex(vid)
+    for k, edge in enumerate(route[max(at, 0):]):
+        if k > 0:
+            ahead += sim.lane.getLength(f"{edge}_0")
+        if ahead > lookahead_m:
+            break
+        if edge in no_foe_logic:
+            return max(ahead - FOE_LOGIC_MARGIN_M, 0.0)
+    return lookahead_m
+
+
 def sumo_give_way_line(sim, vid: str, speed: float, speed_of: Callable[[str], float],
-                       lookahead_m: float = 50.0) -> float:
+                       lookahead_m: float = 50.0, no_foe_logic: frozenset[str] = frozenset()
+                       ) -> float:
     """Distance (m) to the end of the vehicle's lane where it must wait for a foe SUMO
     knows (getJunctionFoes) with the right of way (inf if none, or once it is inside the
     junction); a foe standing in the conflict area included, one held by its light not
     (the right of way getJunctionFoes reports is the junction's, whatever the lights
-    say). ``speed_of``: a vehicle's speed (m/s) by id."""
+    say). ``speed_of``: a vehicle's speed (m/s) by id. ``no_foe_logic``: the network's
+    edges before junctions without right-of-way logic, which have no foes to wait for
+    (:func:`foe_lookahead`)."""
     lane = sim.vehicle.getLaneID(vid)
     if not lane or lane.startswith(":"):
         return np.inf
+    reach = foe_lookahead(sim, vid, lane, lookahead_m, no_foe_logic)
+    if reach <= 0.0:
+        return np.inf
     for foe, _, foe_dist, ego_exit, _, _, _, ego_yields, _ in sim.vehicle.getJunctionFoes(
-            vid, lookahead_m):
+            vid, reach):
         if (ego_yields and must_wait(foe_dist, speed_of(foe), ego_exit, speed)
                 and not _held(sim, foe)):
             return max(sim.lane.getLength(lane) - sim.vehicle.getLanePosition(vid), 0.0)

@@ -140,8 +140,8 @@ CURVE_AHEAD_M = 5.0  # the lane's curvature is read over this much of it ahead
 
 def lane_leaders(sim, vids: list[str], world: WorldState, index: dict[str, int],
                  lookahead_m: float = 200.0, decel: float = 4.5,
-                 give_way: dict[str, float] | None = None, lefthand: bool = False
-                 ) -> tuple[np.ndarray, np.ndarray]:
+                 give_way: dict[str, float] | None = None, lefthand: bool = False,
+                 no_foe_logic: frozenset[str] = frozenset()) -> tuple[np.ndarray, np.ndarray]:
     """Bumper-to-bumper gap (m) and speed (m/s, from ``world`` at rows ``index``) of each
     vehicle's leader along its lanes — SUMO's getLeader, whose distance excludes the
     follower's minGap —; inf / 0 where there is none within ``lookahead_m``.
@@ -151,8 +151,9 @@ def lane_leaders(sim, vids: list[str], world: WorldState, index: dict[str, int],
     lane before a junction where it must give way (SUMO's right of way, getJunctionFoes)
     to a foe that would reach their conflict point before the vehicle has cleared it —
     ``give_way``: those distances for learned foes, which getJunctionFoes does not see
-    (:mod:`kigras_sumo.sumo.right_of_way`). ``lefthand``: the network's
-    (:class:`~kigras_sumo.data.sumo_network.SumoNetwork`), for :func:`merging_leader`."""
+    (:mod:`kigras_sumo.sumo.right_of_way`). ``lefthand``, ``no_foe_logic``: the network's
+    (:class:`~kigras_sumo.data.sumo_network.SumoNetwork`), for :func:`merging_leader` and
+    the give-way line."""
     gap, speed = np.full(len(vids), np.inf), np.zeros(len(vids))
     speed_of = speed_lookup(world, index)
     length_of = lambda vid: (float(world.length[index[vid]]) if vid in index  # noqa: E731
@@ -165,7 +166,7 @@ def lane_leaders(sim, vids: list[str], world: WorldState, index: dict[str, int],
                 gap[k], speed[k] = max(bumper, 0.0), speed_of(leader)
             v_own = speed_of(v)
             stop = min(_stop_line(sim.vehicle.getNextTLS(v), v_own, decel),
-                       sumo_give_way_line(sim, v, v_own, speed_of),
+                       sumo_give_way_line(sim, v, v_own, speed_of, no_foe_logic=no_foe_logic),
                        (give_way or {}).get(v, np.inf))
             if stop < gap[k]:
                 gap[k], speed[k] = stop, 0.0
