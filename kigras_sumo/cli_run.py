@@ -32,7 +32,9 @@ def _add_run(sub: argparse._SubParsersAction) -> None:
     who.add_argument("--vtypes", help="comma-separated vType ids to drive")
     who.add_argument("--ids", help="regex of vehicle ids to drive")
     p.add_argument("--gui", action="store_true", help="run sumo-gui (needs a display)")
-    p.add_argument("--end", type=float, help="simulated seconds")
+    p.add_argument("--end", type=float,
+                   help="SUMO's end time in s, as sumo's --end (default: the config's end, "
+                        "else until no vehicle is left)")
     p.add_argument("--seed", type=int, default=0)
     p.add_argument("--top-p", type=float, default=None, help="nucleus mass (default 0.95)")
     p.add_argument("--no-fcd", action="store_true", help="skip fcd.xml (large for long runs)")
@@ -75,7 +77,8 @@ def _run_run(args: argparse.Namespace) -> int:
     from kigras_sumo.sumo.record import network_of
     from kigras_sumo.sumo.run import SUBLANE_M, run
 
-    network_of(args.config)  # one-line error before anything starts
+    network_of(args.config)  # one-line errors before anything starts
+    _check_end(args.config, args.end)
     step = _step_length(args)
     try:
         takeover = TakeoverConfig(
@@ -107,11 +110,24 @@ def _run_run(args: argparse.Namespace) -> int:
                 on_span=span, step_length=step)
     _print_run(s)
     if s["interrupted"]:
-        print(f"interrupted at {s['simulated_s']:.0f} s: the summary covers what was "
-              f"simulated; wrote {args.out / 'summary.json'}", file=sys.stderr)
+        at = s["begin_s"] + s["simulated_s"]
+        print(f"interrupted at {at:.0f} s: the summary covers what was simulated; wrote "
+              f"{args.out / 'summary.json'}", file=sys.stderr)
         return 130
     print(f"wrote {args.out / 'summary.json'}")
     return 0
+
+
+def _check_end(cfg: Path, end: float | None) -> None:
+    """``--end`` is SUMO's end time: one at or before the config's begin is an error here
+    (SUMO's own is "The end time should be after the begin time", a failed start)."""
+    from kigras_sumo.sumo.record import config_begin
+
+    begin = config_begin(cfg)
+    if end is not None and end <= begin:
+        raise DataError("--end", f"{end:g} s is not after {cfg}'s begin ({begin:g} s); --end is "
+                                 f"SUMO's end time, not a duration: --end {begin + end:g} "
+                                 f"simulates {end:g} s")
 
 
 def _step_length(args: argparse.Namespace) -> float:

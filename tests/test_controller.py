@@ -174,7 +174,8 @@ def test_a_run_without_end_stops_at_the_configs_end(tmp_path):
     s = run(cfg, tmp_path / "out", _model(), TakeoverConfig(fraction=0.5), fcd=False,
             on_span=lambda begin, end: spans.append((begin, end)))
     assert spans == [(pytest.approx(2.0), pytest.approx(9.5))]
-    assert s["simulated_s"] == pytest.approx(9.5) and not s["interrupted"]
+    assert s["begin_s"] == pytest.approx(2.0) and not s["interrupted"]
+    assert s["simulated_s"] == pytest.approx(7.5)  # the span, not the clock at the end
     assert s["step_length_s"] == pytest.approx(0.1)
 
 

@@ -144,3 +144,28 @@ def test_learned_cars_with_the_guard_drive_through_an_unregulated_junction(tmp_p
             guard=GuardConfig())
     assert s["simulated_s"] == pytest.approx(60.0) and s["vehicles_driven"] > 5
     assert s["decisions"] > 0 and s["controller_errors"] == 0
+
+
+def test_a_config_that_begins_at_a_clock_time(tmp_path, capsys):
+    """``<begin value="15:0:0">`` (SUMO's tools/game/fokr_bs_demo): ``--end`` is SUMO's end
+    time — one before the begin is a one-line error that says so —, and the summary's
+    ``simulated_s`` is the span simulated, not the clock at the end."""
+    from kigras_sumo.sumo.record import config_begin, sumo_time
+
+    assert sumo_time("15:0:0") == 54000.0 and sumo_time("1:0:0:30") == 86430.0
+    assert sumo_time("0.5") == 0.5
+    cfg = _config(tmp_path / "clock.sumocfg", NET)
+    cfg.write_text(cfg.read_text().replace('<time><end value="15"/>',
+                                           '<time><begin value="0:0:20"/>'))
+    assert config_begin(cfg) == 20.0
+    export_model(tmp_path / "m.pt", _model(), {})
+    args = ["run", str(cfg), "--model", str(tmp_path / "m.pt"), "--takeover", "0.5", "--no-fcd",
+            "--out", str(tmp_path / "out")]
+    assert main([*args, "--end", "10"]) == 2
+    err = capsys.readouterr().err.strip().splitlines()[-1]
+    assert "--end: 10 s is not after" in err and "--end 30 simulates 10 s" in err
+    assert main([*args, "--end", "32"]) == 0
+    import json
+
+    s = json.loads((tmp_path / "out" / "summary.json").read_text())
+    assert s["begin_s"] == 20.0 and s["simulated_s"] == pytest.approx(12.0)

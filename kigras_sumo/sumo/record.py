@@ -85,6 +85,26 @@ def config_step_length(cfg: Path) -> float:
         return 1.0
 
 
+def sumo_time(text: str) -> float:
+    """A SUMO time value in s: seconds (``54000``, ``0.5``) or ``[[D:]H:]M:S`` clock time
+    (``15:0:0``, as in SUMO's own tools/game/fokr_bs_demo). Raises ValueError."""
+    parts = [float(p) for p in text.strip().split(":")]
+    if len(parts) > 4:
+        raise ValueError(f"not a SUMO time: {text!r}")
+    return sum(p * w for p, w in zip(reversed(parts), (1.0, 60.0, 3600.0, 86400.0),
+                                     strict=False))
+
+
+def config_begin(cfg: Path) -> float:
+    """The simulated time (s) a .sumocfg begins at: its ``<time><begin>``, or 0 (a config
+    :func:`network_of` has read already; an unreadable value reads as 0)."""
+    try:
+        node = ET.parse(cfg).getroot().find("./time/begin")
+        return sumo_time(node.get("value")) if node is not None else 0.0
+    except (OSError, ET.ParseError, TypeError, ValueError):
+        return 0.0
+
+
 def sumo_command(cfg: Path, rc: RecordConfig) -> list[str]:
     cmd = ["sumo", "-c", str(cfg), "--step-length", str(DT_LOG), "--seed", str(rc.seed),
            "--no-step-log", "true", "--no-warnings", "true", "--duration-log.disable", "true"]

@@ -128,9 +128,9 @@ def run(cfg: Path, out: Path, model, takeover: TakeoverConfig, end: float | None
     if gui:
         import traci as sim  # noqa: F811 - sumo-gui needs traci
     start_sumo(sim, run_command(cfg, out, takeover.seed, end, gui, fcd, sublane, step_length), cfg)
-    end = sumo_end(sim)
+    begin, end = sim.simulation.getTime(), sumo_end(sim)
     if on_span is not None:
-        on_span(sim.simulation.getTime(), end)
+        on_span(begin, end)
     ctl = KigrasController(sim, model, net, takeover, sampling, guard)
     add_listener(sim, ctl)
     stats = RunStats()
@@ -143,12 +143,12 @@ def run(cfg: Path, out: Path, model, takeover: TakeoverConfig, end: float | None
                 stats.update(sim, ctl)
                 if progress is not None:
                     progress(sim.simulation.getDeltaT())
-        simulated = sim.simulation.getTime()
+        simulated = sim.simulation.getTime() - begin  # the config may begin at 15:00:00
         ctl.detach()
     finally:
         sim.close()
     wall = time.perf_counter() - start
-    summary = {"scenario": str(cfg), "simulated_s": simulated, "wall_s": wall,
+    summary = {"scenario": str(cfg), "begin_s": begin, "simulated_s": simulated, "wall_s": wall,
                "real_time_factor": simulated / wall if wall > 0 else None,
                "interrupted": stop.requested, **_counts(ctl, wall),
                **stats.summary(ctl.counters.releases),
