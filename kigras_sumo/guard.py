@@ -44,6 +44,7 @@ import torch
 from kigras_sumo.actions import ActionVocab
 from kigras_sumo.constants import DT_MODEL
 from kigras_sumo.lane_fence import fence_mask
+from kigras_sumo.lane_line import line_mask
 from kigras_sumo.leaders import leader_ahead, red_ahead, safe_speed, traffic_near
 from kigras_sumo.parallel import SPLIT_ROWS, row_blocks, row_workers, thread_map
 from kigras_sumo.route_guard import curve_speed, off_route
@@ -79,6 +80,7 @@ class GuardConfig:
     keep_up_margin: float = 2.0  # … this much above its own (m/s): no acceleration below
     keep_up_below: float = 10.0  # … keep_up_accel (m/s²); 0 turns the rule off
     lane_fence: bool = True  # where the carriageway is known (SUMO): stay on it (lane_fence)
+    lane_line: bool = True  # … and slow, not over the lane line into a car beside (lane_line)
     cut_in_s: float = 1.0  # a box moving into the corridor within this is a leader (0: off)
     second_look: bool = True  # learned neighbours by their chosen actions (joint_guard)
     far_view_m: float = 120.0  # SUMO: boxes ahead beyond the tokens to this (far_view; 0 off)
@@ -151,13 +153,19 @@ def hard_lateral(ts: TokenSet, cfg: GuardConfig, vocab: ActionVocab = ActionVoca
     """(B, J) bool, the yaw rates the hard lateral rules remove — the carriageway fence
     (``fence`` as :func:`guard_rows`') and route keeping among the yaw rates the fence
     leaves open (it never removes all of those: the fence alone where it leaves none);
-    None: both off. They read the target and the map only, not the other boxes: the second
-    look (:mod:`kigras_sumo.joint_guard`) reuses them. Each rule runs on the whole batch
+    None: both off. With the fence's lane-line columns, the lane line in slow traffic too
+    (:mod:`kigras_sumo.lane_line`; the fence alone where the two leave none). They read
+    the target, the map and the others' places, not their velocities: the second look
+    (:mod:`kigras_sumo.joint_guard`) reuses them. Each rule runs on the whole batch
     (route keeping blocks its rows itself, in order of their open yaw rates and route
     segments)."""
     w = vocab.yaw_rate_values
-    fenced = (fence_mask(*fence, ts.agent_velocity[:, 0, 0].astype(np.float64), w)
+    speed = ts.agent_velocity[:, 0, 0].astype(np.float64)
+    fenced = (fence_mask(*fence[:4], speed, w)
               if fence is not None and cfg.lane_fence else None)
+    if fenced is not None and cfg.lane_line and len(fence) > 4:
+        both = fenced | line_mask(ts, fence[4], fence[5], fence[2], speed, w)
+        fenced = torch.where(both.all(-1, keepdim=True), fenced, both)
     off = (off_route(ts, w, cfg.route_margin_m, cfg.route_heading_deg, cfg.route_horizon_s,
                      cfg.route_tolerance_m, None if fenced is None else ~fenced.numpy())
            if cfg.keep_route else None)
@@ -230,7 +238,8 @@ def unsafe_rows(ts: TokenSet, cfg: GuardConfig, vocab: ActionVocab = ActionVocab
     the leader along the vehicle's lanes beyond the tokens' 50 m, red lights, give-way
     lines; the slower safe speed of the two rules. ``fence``: (room left, room right,
     heading to the lane, lane curvature) (B,) each, m, m, rad and 1/m, where the
-    carriageway is known
+    carriageway is known, optionally with the room to the lane's left and right lines
+    (m; :mod:`kigras_sumo.lane_line`)
     (:mod:`kigras_sumo.lane_fence`; inf room: none) — it wins over route keeping when
     together they would leave nothing; steering clear chooses among what those two
     leave (:func:`_lateral`). ``own``: :func:`own_rules` of these rows if computed."""

@@ -8,7 +8,8 @@ the same simulation as ``tools/trace_releases.py`` with those options) up to the
 window's end and, at each decision of each car inside the window, records its SUMO lane
 and lateral place, speed, the room to the carriageway's edges and heading to the lane
 (the fence's inputs), the yaw rates each lateral rule alone would leave open
-(``fence_open``, ``route_open``, ``side_open`` — the steering rule's fewest-conflict
+(``fence_open`` — with the lane line's, whose own removals are ``line_shut`` —,
+``route_open``, ``side_open`` — the steering rule's fewest-conflict
 set; each as the smallest, the largest and how many, rad/s), those every rule together
 left (``open``; the first look's) and the accelerations (``accel_open``, m/s²), the
 leader in its tokens and SUMO's along its lanes (``leader``, ``sumo_leader``: gap m,
@@ -57,6 +58,7 @@ def _view(sim, vid: str, k: int, logits, ts, cfg, vocab, fence, leaders=None) ->
     """One decision of car ``vid`` (row ``k``): see the module docstring."""
     from kigras_sumo.guard import leader_ahead
     from kigras_sumo.lane_fence import fence_mask
+    from kigras_sumo.lane_line import line_mask
     from kigras_sumo.route_guard import off_route
     from kigras_sumo.side_guard import steering_counts
 
@@ -64,8 +66,13 @@ def _view(sim, vid: str, k: int, logits, ts, cfg, vocab, fence, leaders=None) ->
     count = steering_counts(one, w, cfg.steer_margin_m)[0].numpy()
     side = count > count.min()
     v = one.agent_velocity[:, 0, 0].astype(float)
+    rows = None if fence is None else [f[k:k + 1] for f in fence]
     fenced = (np.zeros(len(w), bool) if fence is None else
-              fence_mask(*(f[k:k + 1] for f in fence), v, w)[0].numpy())
+              fence_mask(*rows[:4], v, w)[0].numpy())
+    lined = (np.zeros(len(w), bool) if fence is None or len(rows) < 6 or not cfg.lane_line
+             else line_mask(one, rows[4], rows[5], rows[2], v, w)[0].numpy())
+    if not (fenced | lined).all():  # as hard_lateral: the fence alone where both shut all
+        fenced = fenced | lined
     route = off_route(one, w, cfg.route_margin_m, cfg.route_heading_deg, cfg.route_horizon_s,
                       cfg.route_tolerance_m, ~fenced[None])[0].numpy()  # as the guard asks:
     # among the yaw rates the fence leaves open
@@ -76,7 +83,8 @@ def _view(sim, vid: str, k: int, logits, ts, cfg, vocab, fence, leaders=None) ->
             "lane": sim.vehicle.getLaneID(vid),
             "lateral_m": round(sim.vehicle.getLateralLanePosition(vid), 2),
             "fence": None if fence is None else [round(float(f[k]), 3) for f in fence],
-            "fence_open": _span(w[~fenced]), "route_open": _span(w[~route]),
+            "fence_open": _span(w[~fenced]), "line_shut": _span(w[lined]),
+            "route_open": _span(w[~route]),
             "side_open": _span(w[~side]), "open": _span(open_all),
             "accel_open": _span(vocab.accel_values[~shut.all(1)]),
             "leader": _pair(gap[0], v_lead[0]),

@@ -282,13 +282,14 @@ class KigrasController:
         learns from SUMO beyond the tokens (:mod:`guard_inputs`): leaders along the lanes
         and the lines to stop at, the carriageway's edges; returns the view, the look, the
         leaders and the fence."""
-        steps = [self.driven[v].route_step for v in vids] if self.takeover.lane_end_s else None
-        leaders = sumo_leaders(self.sim, vids, world, index, steps, self.guard.decel,
+        steps = [self.driven[v].route_step for v in vids]
+        leaders = sumo_leaders(self.sim, vids, world, index,
+                               steps if self.takeover.lane_end_s else None, self.guard.decel,
                                (self._links, self._leads_to), self.net.lefthand,
                                self.net.no_foe_logic)
         widths = [self.driven[v].width for v in vids]
-        fence = (carriageway_fence(self.sim, vids, widths, self._carriage, self.net.lefthand)
-                 if self.guard.lane_fence else None)
+        fence = (carriageway_fence(self.sim, vids, widths, self._carriage, self.net.lefthand,
+                                   steps, self._leads_to) if self.guard.lane_fence else None)
         view, look = self.decider.first_look(first_look, view_of, self.guard, self.vocab,
                                              leaders, fence)
         return view, look, leaders, fence

@@ -11,7 +11,7 @@ from __future__ import annotations
 import numpy as np
 
 from kigras_sumo.sumo.right_of_way import approaches, learned_give_way
-from kigras_sumo.sumo.world import lane_end, lane_leaders, lateral_room, speed_lookup
+from kigras_sumo.sumo.world import lane_end, lane_leaders, lateral_room, line_room, speed_lookup
 
 
 def sumo_leaders(sim, vids: list[str], world, index: dict[str, int], route_steps: list | None,
@@ -35,14 +35,22 @@ def sumo_leaders(sim, vids: list[str], world, index: dict[str, int], route_steps
 
 
 def carriageway_fence(sim, vids: list[str], widths: list[float], cache: dict,
-                      lefthand: bool = False) -> tuple[np.ndarray, ...]:
-    """(room left, room right, heading to the lane, lane curvature), (B,) each in m, m,
-    rad and 1/m, of the boxes of ``vids`` (``widths`` m) to their carriageway's edges (inf
-    where unknown); ``cache``: kept by the caller (:func:`world.lateral_room`)."""
+                      lefthand: bool = False, route_steps: list | None = None,
+                      leads_to: dict | None = None) -> tuple[np.ndarray, ...]:
+    """(room left, room right, heading to the lane, lane curvature, room to the lane's
+    left line, to its right line), (B,) each in m, m, rad, 1/m, m, m, of the boxes of
+    ``vids`` (``widths`` m) to their carriageway's edges and their lane's lines (inf
+    where unknown); ``cache``: kept by the caller (:func:`world.lateral_room`).
+    ``route_steps`` (each vehicle's current and next route edge) and ``leads_to`` (the
+    caller's cache of :func:`world.lane_end`): a car whose lane does not lead on must
+    change lanes — no line room (inf) for it (:mod:`kigras_sumo.lane_line`)."""
     rows = []
-    for v, width in zip(vids, widths, strict=True):
+    for k, (v, width) in enumerate(zip(vids, widths, strict=True)):
         try:
-            rows.append(lateral_room(sim, v, width, cache, lefthand))
+            lines = line_room(sim, v, width)
+            if route_steps is not None and lane_end(sim, v, route_steps[k], leads_to) < np.inf:
+                lines = (np.inf, np.inf)
+            rows.append((*lateral_room(sim, v, width, cache, lefthand), *lines))
         except Exception:  # noqa: BLE001 - no fence known for this one
-            rows.append((np.inf, np.inf, 0.0, 0.0))
+            rows.append((np.inf, np.inf, 0.0, 0.0, np.inf, np.inf))
     return tuple(np.array(c, dtype=np.float64).reshape(len(vids)) for c in zip(*rows, strict=True))

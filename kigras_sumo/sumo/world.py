@@ -347,6 +347,18 @@ def lateral_room(sim, vid: str, width: float, cache: dict, lefthand: bool = Fals
     return left - lat - 0.5 * width, right + lat - 0.5 * width, rel, curvature
 
 
+def line_room(sim, vid: str, width: float) -> tuple[float, float]:
+    """Room (m) between the left / right side of ``vid``'s box (``width`` m) and its own
+    lane's lines (negative: over one; inf, inf on no lane or a junction's) — lateral
+    places are geometric, + left, in left-hand networks too."""
+    lane = sim.vehicle.getLaneID(vid)
+    if not lane or lane.startswith(":"):
+        return np.inf, np.inf
+    half = 0.5 * sim.lane.getWidth(lane)
+    lat = sim.vehicle.getLateralLanePosition(vid)
+    return half - lat - 0.5 * width, half + lat - 0.5 * width
+
+
 def _wrap(angle: float) -> float:
     """One angle (rad) wrapped to [−π, π] (geometry.wrap_angle's scalar twin: 8 µs a call
     less, 17,000 calls per 10 s of the 500-car bench)."""
