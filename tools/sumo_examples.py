@@ -53,14 +53,9 @@ def configs(folder: Path, names: list[str] | None) -> list[Path]:
 
 def end_of(cfg: Path, span: float) -> float:
     """SUMO's end time (s) for a run of at most ``span`` s from the config's begin."""
-    import xml.etree.ElementTree as ET
+    from kigras_sumo.sumo.record import config_begin, config_time
 
-    from kigras_sumo.sumo.record import config_begin, sumo_time
-
-    begin = config_begin(cfg)
-    node = ET.parse(cfg).getroot().find("./time/end")
-    end = sumo_time(node.get("value")) if node is not None else float("inf")
-    return min(end, begin + span)
+    return min(config_time(cfg, "end", float("inf")), config_begin(cfg) + span)
 
 
 def run_one(cfg: Path, out: Path, span: float, takeover: float, ahead: bool) -> dict:

@@ -47,10 +47,12 @@ def carriageway_fence(sim, vids: list[str], widths: list[float], cache: dict,
     rows = []
     for k, (v, width) in enumerate(zip(vids, widths, strict=True)):
         try:
-            lines = line_room(sim, v, width)
-            if route_steps is not None and lane_end(sim, v, route_steps[k], leads_to) < np.inf:
+            lane = sim.vehicle.getLaneID(v)
+            lines = line_room(sim, v, width, lane)
+            if (route_steps is not None
+                    and lane_end(sim, v, route_steps[k], leads_to, lane) < np.inf):
                 lines = (np.inf, np.inf)
-            rows.append((*lateral_room(sim, v, width, cache, lefthand), *lines))
+            rows.append((*lateral_room(sim, v, width, cache, lefthand, lane), *lines))
         except Exception:  # noqa: BLE001 - no fence known for this one
             rows.append((np.inf, np.inf, 0.0, 0.0, np.inf, np.inf))
     return tuple(np.array(c, dtype=np.float64).reshape(len(vids)) for c in zip(*rows, strict=True))

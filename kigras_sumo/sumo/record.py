@@ -95,14 +95,20 @@ def sumo_time(text: str) -> float:
                                      strict=False))
 
 
-def config_begin(cfg: Path) -> float:
-    """The simulated time (s) a .sumocfg begins at: its ``<time><begin>``, or 0 (a config
-    :func:`network_of` has read already; an unreadable value reads as 0)."""
+def config_time(cfg: Path, key: str, default: float) -> float:
+    """A time (s) a .sumocfg sets in ``<time>`` (``begin``, ``end``), or ``default`` where
+    it sets none (a config :func:`network_of` has read already; an unreadable value reads
+    as the default)."""
     try:
-        node = ET.parse(cfg).getroot().find("./time/begin")
-        return sumo_time(node.get("value")) if node is not None else 0.0
+        node = ET.parse(cfg).getroot().find(f"./time/{key}")
+        return sumo_time(node.get("value")) if node is not None else default
     except (OSError, ET.ParseError, TypeError, ValueError):
-        return 0.0
+        return default
+
+
+def config_begin(cfg: Path) -> float:
+    """The simulated time (s) a .sumocfg begins at: its ``<time><begin>``, or 0."""
+    return config_time(cfg, "begin", 0.0)
 
 
 def sumo_command(cfg: Path, rc: RecordConfig) -> list[str]:

@@ -77,7 +77,8 @@ def must_wait(foe_dist: float, foe_speed: float, clear_dist: float, speed: float
             < clear_dist / max(speed, CLEAR_SPEED) + GIVE_WAY_MARGIN_S)
 
 
-FOE_LOGIC_MARGIN_M = 1.0  # getJunctionFoes' reach stops this short of a junction without
+FOE_LOGIC_MARGIN_M = 1.0  # getJunctionFoes' reach stops this short (m) of a junction
+# without right-of-way logic
 
 
 def foe_lookahead(sim, vid: str, lane: str, lookahead_m: float,

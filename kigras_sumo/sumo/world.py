@@ -318,16 +318,17 @@ def lane_reach(sim, vid: str, lane: str, width: float, lane_widths: dict[str, fl
     return abs(lateral) + 0.5 * width - 0.5 * lane_widths[lane], 1 if lateral >= 0 else -1
 
 
-def lateral_room(sim, vid: str, width: float, cache: dict, lefthand: bool = False
-                 ) -> tuple[float, float, float, float]:
+def lateral_room(sim, vid: str, width: float, cache: dict, lefthand: bool = False,
+                 lane: str | None = None) -> tuple[float, float, float, float]:
     """Room (m) between the left / right side of ``vid``'s box (``width`` m) and the edges
     of its carriageway — the lanes of its edge that admit its vehicle class —, its
     heading relative to its lane (rad, + left) and the lane's curvature over the next
     CURVE_AHEAD_M (1/m, + left; 0 where the lane ends sooner). (inf, inf, 0, 0) inside a
     junction, on no lane or turned more than 60° from it. ``cache``: a dict the caller
     keeps (per lane: the carriageway's extent left and right of the lane's centre);
-    ``lefthand``: the network's (lane 0 is the leftmost there)."""
-    lane = sim.vehicle.getLaneID(vid)
+    ``lefthand``: the network's (lane 0 is the leftmost there); ``lane``: the vehicle's
+    lane if the caller has read it."""
+    lane = sim.vehicle.getLaneID(vid) if lane is None else lane
     if not lane or lane.startswith(":"):
         return np.inf, np.inf, 0.0, 0.0
     pos = sim.vehicle.getLanePosition(vid)
@@ -347,11 +348,10 @@ def lateral_room(sim, vid: str, width: float, cache: dict, lefthand: bool = Fals
     return left - lat - 0.5 * width, right + lat - 0.5 * width, rel, curvature
 
 
-def line_room(sim, vid: str, width: float) -> tuple[float, float]:
-    """Room (m) between the left / right side of ``vid``'s box (``width`` m) and its own
-    lane's lines (negative: over one; inf, inf on no lane or a junction's) — lateral
+def line_room(sim, vid: str, width: float, lane: str) -> tuple[float, float]:
+    """Room (m) between the left / right side of ``vid``'s box (``width`` m) and the lines
+    of its ``lane`` (negative: over one; inf, inf on no lane or a junction's) — lateral
     places are geometric, + left, in left-hand networks too."""
-    lane = sim.vehicle.getLaneID(vid)
     if not lane or lane.startswith(":"):
         return np.inf, np.inf
     half = 0.5 * sim.lane.getWidth(lane)
