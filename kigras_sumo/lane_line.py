@@ -63,20 +63,30 @@ def line_mask(ts: TokenSet, line_left: np.ndarray, line_right: np.ndarray,
     ``line_left`` / ``line_right`` (B,) m between each side of the box and its lane's
     line (negative: over it; inf: no rule), ``rel_heading`` (B,) rad to the lane,
     ``speed`` (B,) m/s, ``yaw_rates`` (J,) rad/s."""
-    occupied_left, occupied_right = occupied_sides(ts, line_left, line_right)
-    slow = speed < SETTLE_SPEED
-    room_l = np.where(slow & occupied_left, line_left + LINE_ALLOWANCE_M, np.inf)
-    room_r = np.where(slow & occupied_right, line_right + LINE_ALLOWANCE_M, np.inf)
-    if not (np.isfinite(room_l) | np.isfinite(room_r)).any():
-        return torch.zeros((len(speed), len(yaw_rates)), dtype=torch.bool)
-    v = np.maximum(speed, 0.0)
-    over = np.minimum(*(_beyond_line(lateral_drift(rel_heading, v, yaw_rates, hold_s=h),
+    out = np.zeros((len(speed), len(yaw_rates)), dtype=bool)
+    slow = np.flatnonzero((speed < SETTLE_SPEED)
+                          & (np.isfinite(line_left) | np.isfinite(line_right)))
+    if len(slow):  # the rule's rows only: the others' boxes and arcs are not computed
+        left, right = occupied_sides(ts.rows(slow), line_left[slow], line_right[slow])
+        rows = slow[left | right]
+        room_l = np.where(left, line_left[slow] + LINE_ALLOWANCE_M, np.inf)[left | right]
+        room_r = np.where(right, line_right[slow] + LINE_ALLOWANCE_M, np.inf)[left | right]
+        if len(rows):
+            out[rows] = _shut(room_l, room_r, rel_heading[rows],
+                              np.maximum(speed[rows], 0.0), yaw_rates)
+    return torch.as_tensor(out)
+
+
+def _shut(room_l: np.ndarray, room_r: np.ndarray, rel_heading: np.ndarray, speed: np.ndarray,
+          yaw_rates: np.ndarray) -> np.ndarray:
+    """(R, J) bool, :func:`line_mask` of the rows with a line to keep to: ``room_*`` (R,) m
+    to the allowance beyond each line (inf: none on that side)."""
+    over = np.minimum(*(_beyond_line(lateral_drift(rel_heading, speed, yaw_rates, hold_s=h),
                                      room_l, room_r) for h in (None, DT_MODEL)))
-    now = np.maximum(-room_l, -room_r)[:, None]  # over the allowance now (m; −inf: no rule)
+    now = np.maximum(-room_l, -room_r)[:, None]  # over the allowance now (m)
     masked = over > np.maximum(now, 0.0) + LINE_TOLERANCE_M
     least = over.min(-1, keepdims=True)
-    masked = np.where(masked.all(-1, keepdims=True), over > least + LINE_TOLERANCE_M, masked)
-    return torch.as_tensor(masked)
+    return np.where(masked.all(-1, keepdims=True), over > least + LINE_TOLERANCE_M, masked)
 
 
 def _beyond_line(drift: np.ndarray, room_l: np.ndarray, room_r: np.ndarray) -> np.ndarray:
