@@ -76,13 +76,8 @@ def start_sumo(sim, cmd: list[str], cfg: Path) -> None:
 
 def config_step_length(cfg: Path) -> float:
     """The step length (s) a .sumocfg asks for: its ``<time><step-length>``, or SUMO's
-    default of 1 s. (A config :func:`network_of` has read already; an unreadable value
-    reads as the default.)"""
-    try:
-        node = ET.parse(cfg).getroot().find("./time/step-length")
-        return float(node.get("value")) if node is not None else 1.0
-    except (OSError, ET.ParseError, TypeError, ValueError):
-        return 1.0
+    default of 1 s (:func:`config_time`)."""
+    return config_time(cfg, "step-length", 1.0)
 
 
 def sumo_time(text: str) -> float:
